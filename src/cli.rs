@@ -1,0 +1,184 @@
+//! The command line: LIGGGHTS's flags (`-in`, `-var`, `-log`, `-echo`, `-screen`, `-nocite`,
+//! `-help`) and wetdem's own (`--check`, `--version`). See docs/command-line.md.
+
+use crate::commands;
+use crate::output::console::{Console, Echo};
+use crate::session::{Mode, Outcome, Session};
+use clap::{Arg, ArgAction, Command};
+use std::ffi::OsString;
+use std::io::{Read, Write};
+use std::path::Path;
+
+/// Exit status for a deck that ran (or checked) cleanly.
+pub const EXIT_OK: i32 = 0;
+/// Exit status for a deck error.
+pub const EXIT_DECK_ERROR: i32 = 1;
+/// Exit status for a command-line error.
+pub const EXIT_USAGE: i32 = 2;
+
+/// LIGGGHTS's single-dash flags and the long option each stands for.
+const SINGLE_DASH: &[(&str, &str)] = &[
+    ("-in", "--in"),
+    ("-i", "--in"),
+    ("-var", "--var"),
+    ("-v", "--var"),
+    ("-log", "--log"),
+    ("-l", "--log"),
+    ("-echo", "--echo"),
+    ("-e", "--echo"),
+    ("-screen", "--screen"),
+    ("-sc", "--screen"),
+    ("-nocite", "--nocite"),
+    ("-nc", "--nocite"),
+    ("-help", "--help"),
+    ("-h", "--help"),
+];
+
+fn command() -> Command {
+    Command::new("wetdem")
+        .about("Discrete element simulator for wet granular matter; runs LIGGGHTS-style decks")
+        .override_usage("wetdem [-in FILE] [-var NAME VALUE...] [-log FILE|none] [-echo none|screen|log|both] [-screen none|FILE] [-nocite] [--check] [--version] [-help]")
+        .disable_help_flag(true)
+        .disable_version_flag(true)
+        .arg(Arg::new("in").long("in").value_name("FILE").help("read the deck from FILE (default: standard input)"))
+        .arg(
+            Arg::new("var")
+                .long("var")
+                .num_args(2..)
+                .allow_negative_numbers(true)
+                .value_names(["NAME", "VALUE"])
+                .action(ArgAction::Append)
+                .help("define an index-style variable (several values allowed)"),
+        )
+        .arg(Arg::new("log").long("log").value_name("FILE|none").help("log file (default log.wetdem)"))
+        .arg(
+            Arg::new("echo")
+                .long("echo")
+                .value_parser(["none", "screen", "log", "both"])
+                .help("echo deck lines (default log)"),
+        )
+        .arg(Arg::new("screen").long("screen").value_name("none|FILE").help("screen output (default standard output)"))
+        .arg(Arg::new("nocite").long("nocite").action(ArgAction::SetTrue).help("accepted; wetdem writes no citation file"))
+        .arg(Arg::new("check").long("check").action(ArgAction::SetTrue).help("validate the whole deck without running it; report every error"))
+        .arg(Arg::new("version").long("version").action(ArgAction::SetTrue).help("print the version"))
+        .arg(Arg::new("help").long("help").action(ArgAction::SetTrue).help("print this help and every command and style"))
+}
+
+/// Rewrites LIGGGHTS's single-dash long flags (`-in`, `-var`, ...) as the long options clap
+/// parses; anything else is left as it is.
+pub fn normalise(args: Vec<OsString>) -> Vec<OsString> {
+    args.into_iter()
+        .enumerate()
+        .map(|(i, arg)| {
+            let text = arg.to_string_lossy();
+            match SINGLE_DASH.iter().find(|(short, _)| *short == text) {
+                Some((_, long)) if i > 0 => OsString::from(*long),
+                _ => arg,
+            }
+        })
+        .collect()
+}
+
+/// Runs wetdem with these arguments (including the program name); returns the exit status.
+pub fn main(args: Vec<OsString>) -> i32 {
+    let matches = match command().try_get_matches_from(normalise(args)) {
+        Ok(m) => m,
+        Err(e) => {
+            let _ = e.print();
+            return EXIT_USAGE;
+        }
+    };
+    if matches.get_flag("version") {
+        println!("wetdem {}", env!("CARGO_PKG_VERSION"));
+        return EXIT_OK;
+    }
+    if matches.get_flag("help") {
+        print!("{}", help_text());
+        return EXIT_OK;
+    }
+    let mode = if matches.get_flag("check") {
+        Mode::Check
+    } else {
+        Mode::Run
+    };
+    let screen: Option<Box<dyn Write>> =
+        match matches.get_one::<String>("screen").map(String::as_str) {
+            None => Some(Box::new(std::io::stdout())),
+            Some("none") => None,
+            Some(path) => match std::fs::File::create(path) {
+                Ok(f) => Some(Box::new(f)),
+                Err(e) => {
+                    eprintln!("error: cannot open screen file '{path}': {e}");
+                    return EXIT_USAGE;
+                }
+            },
+        };
+    let mut console = Console::new(screen);
+    if let Some(style) = matches.get_one::<String>("echo") {
+        console.echo = Echo::parse(style).expect("clap accepts only valid echo styles");
+    }
+    let log = matches.get_one::<String>("log").map(String::as_str);
+    let log = match (log, mode) {
+        (Some("none"), _) | (None, Mode::Check) => None,
+        (Some(path), _) => Some(path),
+        (None, Mode::Run) => Some("log.wetdem"),
+    };
+    if let Some(path) = log {
+        if let Err(e) = console.open_log(Path::new(path), false) {
+            eprintln!("error: cannot open log file '{path}': {e}");
+            return EXIT_USAGE;
+        }
+    }
+    let mut session = Session::new(mode, console);
+    if let Some(mut vars) = matches.get_occurrences::<String>("var") {
+        for occurrence in vars.by_ref() {
+            let words: Vec<String> = occurrence.cloned().collect();
+            session.define_command_line_variable(&words[0], &words[1..]);
+        }
+    }
+    session
+        .console
+        .line(concat!("wetdem (Version ", env!("CARGO_PKG_VERSION"), ")"));
+    let outcome = match matches.get_one::<String>("in") {
+        Some(path) => session.run_file(Path::new(path)),
+        None => {
+            let mut text = String::new();
+            match std::io::stdin().read_to_string(&mut text) {
+                Ok(_) => session.run_text("<stdin>", text),
+                Err(e) => {
+                    eprintln!("error: cannot read the deck from standard input: {e}");
+                    return EXIT_USAGE;
+                }
+            }
+        }
+    };
+    if mode == Mode::Check {
+        let verdict = format!(
+            "check: {} error{}, {} warning{}",
+            session.error_count,
+            if session.error_count == 1 { "" } else { "s" },
+            session.warning_count,
+            if session.warning_count == 1 { "" } else { "s" }
+        );
+        eprintln!("{verdict}");
+    }
+    match outcome {
+        Outcome::Finished => EXIT_OK,
+        Outcome::Failed => EXIT_DECK_ERROR,
+    }
+}
+
+/// The `-help` text: usage, options, and every registered command and style by kind.
+pub fn help_text() -> String {
+    let mut out = command().render_help().to_string();
+    out.push_str("\nRegistered names, by kind:\n");
+    let kinds = [("Commands", commands::registry().names().collect::<Vec<_>>())];
+    for (kind, names) in kinds {
+        out.push_str(&format!("\n{kind}:\n"));
+        for row in names.chunks(6) {
+            let cells: Vec<String> = row.iter().map(|n| format!("{n:<16}")).collect();
+            out.push_str(&format!("  {}\n", cells.join(" ").trim_end()));
+        }
+    }
+    out
+}

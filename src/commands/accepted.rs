@@ -1,0 +1,76 @@
+//! Commands LIGGGHTS decks carry that have no meaning in wetdem's shared-memory engine.
+//! They are checked for the forms LIGGGHTS accepts and otherwise do nothing:
+//! - `atom_modify map array|hash`: wetdem always maps IDs to particles; `sort` is done by the
+//!   engine's own spatial sorting.
+//! - `newton on|off`: wetdem computes each contact once and applies it to both particles.
+//! - `communicate single|multi vel yes`: there are no MPI ghost exchanges; periodic images
+//!   always carry velocities.
+//! - `processors Px Py Pz`: wetdem runs in one process and uses threads.
+
+use crate::deck::args::Args;
+use crate::deck::diagnostic::DeckResult;
+use crate::session::Session;
+
+/// `atom_modify map array|hash [first G] [sort N BINSIZE]`
+pub fn atom_modify(_: &mut Session, a: Args) -> DeckResult<()> {
+    a.expect_count(1, usize::MAX)?;
+    let mut i = 0;
+    while i < a.len() {
+        match a.choice(i, "atom_modify keyword", &["map", "first", "sort"])? {
+            "map" => {
+                a.choice(i + 1, "map style", &["array", "hash"])?;
+                i += 2;
+            }
+            "first" => {
+                a.text(i + 1, "group name")?;
+                i += 2;
+            }
+            _ => {
+                a.count(i + 1, "sort frequency")?;
+                a.f64(i + 2, "sort bin size")?;
+                i += 3;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `newton on|off [on|off]`
+pub fn newton(_: &mut Session, a: Args) -> DeckResult<()> {
+    a.expect_count(1, 2)?;
+    for i in 0..a.len() {
+        a.choice(i, "newton flag", &["on", "off"])?;
+    }
+    Ok(())
+}
+
+/// `communicate single|multi [vel yes|no] [cutoff X]`
+pub fn communicate(_: &mut Session, a: Args) -> DeckResult<()> {
+    a.expect_count(1, 5)?;
+    a.choice(0, "communication style", &["single", "multi"])?;
+    let mut i = 1;
+    while i < a.len() {
+        match a.choice(i, "communicate keyword", &["vel", "cutoff"])? {
+            "vel" => {
+                a.yes_no(i + 1, "vel")?;
+            }
+            _ => {
+                a.f64(i + 1, "cutoff")?;
+            }
+        }
+        i += 2;
+    }
+    Ok(())
+}
+
+/// `processors Px Py Pz`: each an integer or `*`. The grid/map/part/file keywords place MPI
+/// ranks and are refused, since wetdem has none to place.
+pub fn processors(_: &mut Session, a: Args) -> DeckResult<()> {
+    a.expect_count(3, 3)?;
+    for i in 0..3 {
+        if a.words[i].text != "*" {
+            a.count(i, "processor count (integer or *)")?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,47 @@
+//! Compute styles: one file per style, registered by name in [`registry`]. A compute turns
+//! the current state into numbers for thermo output, variables and dumps.
+
+pub mod erotate_sphere;
+pub mod ke;
+
+use crate::deck::args::Args;
+use crate::deck::diagnostic::DeckResult;
+use crate::engine::particles::Particles;
+use crate::registry::{liggghts_names, Registry};
+
+/// A compute.
+pub trait Compute: Send + Sync {
+    /// The compute ID.
+    fn id(&self) -> &str;
+    /// Its style name.
+    fn style(&self) -> &'static str;
+    /// Its global scalar (`c_ID`), if it has one.
+    fn scalar(&self, _particles: &Particles) -> Option<f64> {
+        None
+    }
+    /// Element `index` (1-based) of its global vector (`c_ID[i]`), if it has one.
+    fn vector(&self, _particles: &Particles, _index: usize) -> Option<f64> {
+        None
+    }
+}
+
+/// What every `compute ID group style` line gives a compute.
+#[derive(Clone, Debug)]
+pub struct ComputeHeader {
+    /// The compute ID.
+    pub id: String,
+    /// The group's bit.
+    pub group_bit: u32,
+}
+
+/// Builds a compute from its header and the words after the style name.
+pub type ComputeCtor = fn(&ComputeHeader, Args) -> DeckResult<Box<dyn Compute>>;
+
+/// The table of compute styles.
+pub fn registry() -> Registry<ComputeCtor> {
+    let mut r: Registry<ComputeCtor> =
+        Registry::new("compute style", "compute", liggghts_names::COMPUTES);
+    r.add("erotate/sphere", erotate_sphere::USAGE, erotate_sphere::new)
+        .add("ke", ke::USAGE, ke::new);
+    r
+}

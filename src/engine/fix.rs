@@ -1,0 +1,113 @@
+//! The interface every fix style implements (LIGGGHTS `fix`), and the view of the state a
+//! fix works on. A fix says which stages of the step it takes part in ([`Stages`]); the run
+//! loop calls only those, so a fix that does nothing at a stage costs nothing there.
+
+use super::domain::Domain;
+use super::global_properties::GlobalProperties;
+use super::particles::Particles;
+use crate::deck::diagnostic::Diagnostic;
+
+/// The stages of a time step a fix can act in, as a bit set.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stages(u8);
+
+impl Stages {
+    /// No stage.
+    pub const NONE: Stages = Stages(0);
+    /// Before the neighbour check: first half of velocity Verlet.
+    pub const INITIAL_INTEGRATE: Stages = Stages(1);
+    /// After pair forces: external forces and walls.
+    pub const POST_FORCE: Stages = Stages(2);
+    /// Second half of velocity Verlet.
+    pub const FINAL_INTEGRATE: Stages = Stages(4);
+    /// After the step is complete: checks, transport, output-side bookkeeping.
+    pub const END_OF_STEP: Stages = Stages(8);
+
+    /// Whether `other`'s stages are all included.
+    pub fn contains(self, other: Stages) -> bool {
+        self.0 & other.0 == other.0
+    }
+}
+
+impl std::ops::BitOr for Stages {
+    type Output = Stages;
+    fn bitor(self, rhs: Stages) -> Stages {
+        Stages(self.0 | rhs.0)
+    }
+}
+
+/// What a fix sees of the simulation during a step.
+pub struct StepContext<'a> {
+    /// The particles (forces are being accumulated into them).
+    pub particles: &'a mut Particles,
+    /// The box.
+    pub domain: &'a Domain,
+    /// Material and model constants.
+    pub properties: &'a GlobalProperties,
+    /// Number of atom types.
+    pub ntypes: usize,
+    /// Timestep (time units).
+    pub dt: f64,
+    /// Current step number.
+    pub step: i64,
+    /// True during `run` set-up (forces computed once, contact histories not advanced).
+    pub setup: bool,
+    /// The neighbour cutoff (largest contact distance plus skin, length): walls skip
+    /// particles farther away than this.
+    pub cut_neigh_max: f64,
+    /// Warnings raised during the step, reported by the run loop.
+    pub warnings: &'a mut Vec<Diagnostic>,
+}
+
+/// A fix: something that acts on particles at stages of each step, or holds data.
+pub trait Fix: Send {
+    /// The fix's ID as given in the deck.
+    fn id(&self) -> &str;
+
+    /// The style name (`gravity`, `wall/gran`, ...).
+    fn style(&self) -> &'static str;
+
+    /// The stages it acts in.
+    fn stages(&self) -> Stages;
+
+    /// Called at the start of every run, before set-up forces; an error stops the run.
+    fn init(&mut self, _ctx: &mut StepContext) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Called in run set-up after the pair forces (fixes that add forces do so here too).
+    fn setup(&mut self, ctx: &mut StepContext) {
+        if self.stages().contains(Stages::POST_FORCE) {
+            self.post_force(ctx);
+        }
+    }
+
+    /// First half of the step (velocity Verlet: half kick and drift).
+    fn initial_integrate(&mut self, _ctx: &mut StepContext) {}
+
+    /// After the pair forces.
+    fn post_force(&mut self, _ctx: &mut StepContext) {}
+
+    /// Second half of the step.
+    fn final_integrate(&mut self, _ctx: &mut StepContext) {}
+
+    /// After the step.
+    fn end_of_step(&mut self, _ctx: &mut StepContext) {}
+
+    /// The fix's global scalar (`f_ID`), if it has one.
+    fn scalar(&self, _particles: &Particles) -> Option<f64> {
+        None
+    }
+
+    /// Element `index` (1-based) of the fix's global vector (`f_ID[i]`), if it has one.
+    fn vector(&self, _particles: &Particles, _index: usize) -> Option<f64> {
+        None
+    }
+
+    /// Keeps per-particle state aligned when particles are reordered or deleted: new index k
+    /// holds old index `order[k]`.
+    fn reorder(&mut self, _order: &[usize]) {}
+
+    /// Called when particles are added at the end of the arrays (now `n` in all).
+    fn grow(&mut self, _n: usize) {}
+}

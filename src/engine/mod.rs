@@ -1,0 +1,159 @@
+//! The simulation state a deck builds: settings, time, and (as the engine grows) the box,
+//! particles, neighbour lists, fixes and the pair model.
+
+pub mod domain;
+pub mod fix;
+pub mod global_properties;
+pub mod groups;
+pub mod lattice;
+pub mod neighbor;
+pub mod particles;
+
+use crate::computes::Compute;
+use crate::deck::expr::TimestepInfo;
+use crate::regions::Region;
+use domain::{Boundaries, Boundary, Domain};
+use fix::Fix;
+use global_properties::GlobalProperties;
+use groups::Groups;
+use indexmap::IndexMap;
+use lattice::Lattice;
+use neighbor::{NeighborSettings, NeighborState};
+use particles::Particles;
+use std::time::Instant;
+
+/// Unit systems LIGGGHTS offers for granular runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    /// SI: m, kg, s, N, K.
+    Si,
+    /// cgs: cm, g, s, dyne, K.
+    Cgs,
+}
+
+/// The engine state.
+pub struct Simulation {
+    /// Unit system (`units`).
+    pub units: Units,
+    /// 2 or 3 (`dimension`).
+    pub dimension: u8,
+    /// Timestep size in time units (`timestep`).
+    pub dt: f64,
+    /// Current step number.
+    pub step: i64,
+    /// Simulated time at `time_origin_step` (LIGGGHTS keeps time continuous across
+    /// `timestep` changes).
+    time_origin: f64,
+    /// The step at which `time_origin` was recorded.
+    time_origin_step: i64,
+    /// First step of the current (or last) run, for `elapsed`.
+    pub run_first_step: i64,
+    /// Last step of the current (or last) run.
+    pub run_last_step: i64,
+    /// Whether a run is in progress.
+    pub in_run: bool,
+    /// `atom_style` given (granular or sphere).
+    pub atom_style: Option<String>,
+    /// Boundary conditions for the box `create_box` will make.
+    pub boundary: Boundaries,
+    /// The box, once created.
+    pub domain: Option<Domain>,
+    /// Number of atom types (materials), from `create_box`.
+    pub ntypes: usize,
+    /// The particles.
+    pub particles: Particles,
+    /// Named groups.
+    pub groups: Groups,
+    /// Named regions.
+    pub regions: IndexMap<String, Box<dyn Region>>,
+    /// The current lattice (`lattice`); LIGGGHTS starts with `lattice none 1.0`.
+    pub lattice: Lattice,
+    /// Material and model constants (`fix property/global`).
+    pub global_properties: GlobalProperties,
+    /// `neighbor` / `neigh_modify` settings.
+    pub neighbor: NeighborSettings,
+    /// Neighbour-list bookkeeping.
+    pub neighbor_state: NeighborState,
+    /// Fixes in definition order (the order they act in within each stage).
+    pub fixes: Vec<Box<dyn Fix>>,
+    /// Computes by ID.
+    pub computes: IndexMap<String, Box<dyn Compute>>,
+    /// When the session started, for `cpu`.
+    started: Instant,
+}
+
+impl Default for Simulation {
+    fn default() -> Self {
+        Simulation {
+            units: Units::Si,
+            dimension: 3,
+            dt: 1.0e-5,
+            step: 0,
+            time_origin: 0.0,
+            time_origin_step: 0,
+            run_first_step: 0,
+            run_last_step: 0,
+            in_run: false,
+            atom_style: None,
+            boundary: [[Boundary::Periodic; 2]; 3],
+            domain: None,
+            ntypes: 0,
+            particles: Particles::default(),
+            groups: Groups::default(),
+            regions: IndexMap::new(),
+            lattice: Lattice::default(),
+            global_properties: GlobalProperties::default(),
+            neighbor: NeighborSettings::default(),
+            neighbor_state: NeighborState::default(),
+            fixes: Vec::new(),
+            computes: IndexMap::new(),
+            started: Instant::now(),
+        }
+    }
+}
+
+impl Simulation {
+    /// Simulated time (s in SI): time at the last dt change plus steps since times dt.
+    pub fn time(&self) -> f64 {
+        self.time_origin + (self.step - self.time_origin_step) as f64 * self.dt
+    }
+
+    /// Changes the timestep, keeping the simulated time continuous.
+    pub fn set_timestep(&mut self, dt: f64) {
+        self.time_origin = self.time();
+        self.time_origin_step = self.step;
+        self.dt = dt;
+    }
+
+    /// Sets the step counter (`reset_timestep`); simulated time restarts from the new step.
+    pub fn reset_step(&mut self, step: i64) {
+        self.time_origin = self.time();
+        self.step = step;
+        self.time_origin_step = step;
+    }
+
+    /// The value of a thermo keyword usable in formulas, or `None` if `name` is none.
+    pub fn thermo_keyword(&self, name: &str) -> Option<Result<f64, String>> {
+        let value = match name {
+            "step" => self.step as f64,
+            "dt" => self.dt,
+            "time" => self.time(),
+            "atoms" => self.particles.len() as f64,
+            "elapsed" | "elaplong" => (self.step - self.run_first_step) as f64,
+            "cpu" => self.started.elapsed().as_secs_f64(),
+            _ => return None,
+        };
+        Some(Ok(value))
+    }
+
+    /// Step information for the time-dependent formula functions (ramp, stagger, ...).
+    pub fn timestep_info(&self) -> TimestepInfo {
+        TimestepInfo {
+            step: self.step,
+            start_step: self.run_first_step,
+            stop_step: self.run_last_step,
+            dt: self.dt,
+            in_run: self.in_run,
+        }
+    }
+}

@@ -1,0 +1,334 @@
+//! Neighbour lists: which particle pairs can touch before the next rebuild.
+//!
+//! A pair is listed when `|x_i - x_j| <= (R_i + R_j) * range + skin` (neighbor.html; `range`
+//! is 1 for dry contacts and larger for liquid bridges that act at a gap). Candidates come
+//! from a cell list with cells at least as large as the largest listed distance, so only the
+//! 27 surrounding cells are searched. The list is rebuilt when some particle has moved more
+//! than half the skin since the last build (`neigh_modify check yes`), subject to `delay`
+//! and `every`, as LIGGGHTS decides it.
+
+use super::domain::Domain;
+use super::particles::{Particles, Vec3};
+
+/// `neighbor` and `neigh_modify` settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NeighborSettings {
+    /// Skin distance (length).
+    pub skin: f64,
+    /// Steps after a build before the next may happen.
+    pub delay: u64,
+    /// Consider a rebuild only every this many steps.
+    pub every: u64,
+    /// Rebuild only if a particle moved more than half the skin.
+    pub check: bool,
+    /// Build once at the start of each run and never again.
+    pub once: bool,
+    /// Type pairs (1-based) never listed (`neigh_modify exclude type M N`).
+    pub exclude_types: Vec<(u32, u32)>,
+    /// Group bit pairs never listed (`neigh_modify exclude group A B`).
+    pub exclude_groups: Vec<(u32, u32)>,
+}
+
+impl Default for NeighborSettings {
+    /// LIGGGHTS's defaults: skin 0.001 (SI), delay 10, every 1, check yes (granular decks
+    /// usually set `neigh_modify delay 0`).
+    fn default() -> Self {
+        NeighborSettings {
+            skin: 0.001,
+            delay: 10,
+            every: 1,
+            check: true,
+            once: false,
+            exclude_types: Vec::new(),
+            exclude_groups: Vec::new(),
+        }
+    }
+}
+
+impl NeighborSettings {
+    /// Whether the pair (i, j) is excluded from the list.
+    fn excluded(&self, p: &Particles, i: usize, j: usize) -> bool {
+        let (ti, tj) = (p.kind[i], p.kind[j]);
+        let by_type = self
+            .exclude_types
+            .iter()
+            .any(|&(a, b)| (ti, tj) == (a, b) || (ti, tj) == (b, a));
+        let (mi, mj) = (p.mask[i], p.mask[j]);
+        let by_group = self
+            .exclude_groups
+            .iter()
+            .any(|&(a, b)| (mi & a != 0 && mj & b != 0) || (mi & b != 0 && mj & a != 0));
+        by_type || by_group
+    }
+}
+
+/// Bookkeeping between builds.
+#[derive(Clone, Debug, Default)]
+pub struct NeighborState {
+    /// Positions at the last build.
+    x_hold: Vec<Vec3>,
+    /// Steps since the last build.
+    pub ago: u64,
+    /// Builds during the current run (the set-up build is not counted, as in LIGGGHTS).
+    pub builds: u64,
+    /// Builds triggered at the first step they were allowed: the list may have been stale.
+    pub dangerous: u64,
+}
+
+/// What the per-step neighbour check found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Check {
+    /// The list is still valid.
+    Keep,
+    /// Rebuild now.
+    Rebuild,
+    /// Particle at this index has a non-finite position.
+    NotFinite(usize),
+}
+
+impl NeighborState {
+    /// Records a build at the current positions.
+    pub fn built(&mut self, p: &Particles) {
+        self.x_hold.clear();
+        self.x_hold.extend_from_slice(&p.x);
+        self.ago = 0;
+    }
+
+    /// Called once per step after the first half of integration: decides whether to rebuild.
+    /// The displacement test also catches non-finite positions.
+    pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
+        self.ago += 1;
+        if settings.once || self.ago < settings.delay || !self.ago.is_multiple_of(settings.every) {
+            return first_not_finite(p).map_or(Check::Keep, Check::NotFinite);
+        }
+        let decided = if !settings.check || self.x_hold.len() != p.len() {
+            Check::Rebuild
+        } else {
+            let limit = 0.25 * settings.skin * settings.skin;
+            let mut moved = false;
+            for (i, (x, hold)) in p.x.iter().zip(&self.x_hold).enumerate() {
+                let d2 = (x - hold).norm_squared();
+                if !d2.is_finite() {
+                    return Check::NotFinite(i);
+                }
+                moved |= d2 > limit;
+            }
+            if moved {
+                Check::Rebuild
+            } else {
+                Check::Keep
+            }
+        };
+        if decided == Check::Rebuild {
+            self.builds += 1;
+            if self.ago == settings.every.max(settings.delay) && settings.check {
+                self.dangerous += 1;
+            }
+        }
+        decided
+    }
+}
+
+fn first_not_finite(p: &Particles) -> Option<usize> {
+    p.x.iter()
+        .position(|x| !(x.x.is_finite() && x.y.is_finite() && x.z.is_finite()))
+}
+
+/// All pairs (i < j by index) whose centres are within `(R_i + R_j) * range + skin`, found
+/// with a cell list; periodic dimensions use the minimum image (the box must be at least
+/// twice the cutoff there, which [`cutoff_fits`] checks).
+pub fn find_pairs(
+    p: &Particles,
+    domain: &Domain,
+    settings: &NeighborSettings,
+    range: f64,
+) -> Vec<(u32, u32)> {
+    let n = p.len();
+    if n < 2 {
+        return Vec::new();
+    }
+    let max_radius = p.radius.iter().copied().fold(0.0, f64::max);
+    let cutoff = 2.0 * max_radius * range + settings.skin;
+    // The cell grid spans the particles (shrink-wrapped and fixed boxes alike) or the box
+    // in periodic dimensions.
+    let mut lo = Vec3::repeat(f64::INFINITY);
+    let mut hi = Vec3::repeat(f64::NEG_INFINITY);
+    for x in &p.x {
+        lo = lo.inf(x);
+        hi = hi.sup(x);
+    }
+    let mut cells = [1usize; 3];
+    for d in 0..3 {
+        if domain.periodic(d) {
+            lo[d] = domain.lo[d];
+            hi[d] = domain.hi[d];
+        }
+        let extent = (hi[d] - lo[d]).max(0.0);
+        // At most ~2 cells per particle per dimension keeps memory bounded for sparse scenes.
+        let limit = (2.0 * (n as f64).cbrt()).ceil().max(1.0) as usize * 4;
+        cells[d] = ((extent / cutoff).floor() as usize).clamp(1, limit.max(1));
+        if domain.periodic(d) && cells[d] < 3 {
+            cells[d] = 1;
+        }
+    }
+    let size = Vec3::new(
+        (hi.x - lo.x).max(cutoff) / cells[0] as f64,
+        (hi.y - lo.y).max(cutoff) / cells[1] as f64,
+        (hi.z - lo.z).max(cutoff) / cells[2] as f64,
+    );
+    let cell_of = |x: &Vec3| -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for d in 0..3 {
+            let k = ((x[d] - lo[d]) / size[d]).floor();
+            c[d] = (k.max(0.0) as usize).min(cells[d] - 1);
+        }
+        c
+    };
+    let flat = |c: [usize; 3]| (c[2] * cells[1] + c[1]) * cells[0] + c[0];
+    // Counting sort of particles into cells.
+    let total = cells[0] * cells[1] * cells[2];
+    let mut start = vec![0usize; total + 1];
+    let home: Vec<usize> = p.x.iter().map(|x| flat(cell_of(x))).collect();
+    for &c in &home {
+        start[c + 1] += 1;
+    }
+    for c in 0..total {
+        start[c + 1] += start[c];
+    }
+    let mut fill = start.clone();
+    let mut members = vec![0u32; n];
+    for (i, &c) in home.iter().enumerate() {
+        members[fill[c]] = i as u32;
+        fill[c] += 1;
+    }
+    let mut pairs = Vec::new();
+    let mut neighbours = Vec::with_capacity(27);
+    for i in 0..n {
+        let ci = cell_of(&p.x[i]);
+        neighbours.clear();
+        for dz in -1i64..=1 {
+            for dy in -1i64..=1 {
+                for dx in -1i64..=1 {
+                    let mut c = [0usize; 3];
+                    let mut valid = true;
+                    for (d, off) in [dx, dy, dz].into_iter().enumerate() {
+                        let k = ci[d] as i64 + off;
+                        let m = cells[d] as i64;
+                        c[d] = if (0..m).contains(&k) {
+                            k as usize
+                        } else if domain.periodic(d) && m >= 3 {
+                            k.rem_euclid(m) as usize
+                        } else {
+                            valid = false;
+                            0
+                        };
+                    }
+                    if valid {
+                        neighbours.push(flat(c));
+                    }
+                }
+            }
+        }
+        neighbours.sort_unstable();
+        neighbours.dedup();
+        for &c in &neighbours {
+            for &j in &members[start[c]..start[c + 1]] {
+                let j = j as usize;
+                if j <= i || settings.excluded(p, i, j) {
+                    continue;
+                }
+                let d = domain.minimum_image(p.x[i] - p.x[j]);
+                let reach = (p.radius[i] + p.radius[j]) * range + settings.skin;
+                if d.norm_squared() <= reach * reach {
+                    pairs.push((i as u32, j as u32));
+                }
+            }
+        }
+    }
+    pairs
+}
+
+/// Whether periodic dimensions are long enough for the minimum-image search: each periodic
+/// box length must exceed twice the largest neighbour distance.
+pub fn cutoff_fits(domain: &Domain, cutoff: f64) -> Result<(), String> {
+    for d in 0..3 {
+        let length = domain.hi[d] - domain.lo[d];
+        if domain.periodic(d) && length <= 2.0 * cutoff {
+            return Err(format!(
+                "the periodic box is {length} long in {} but must be longer than twice the \
+                 neighbour cutoff ({cutoff}): wetdem does not yet use more than one periodic image",
+                ["x", "y", "z"][d]
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::domain::Boundary;
+    use crate::engine::particles::NewParticle;
+
+    /// A deterministic pseudo-random sequence in [0, 1) (xorshift), for test layouts.
+    fn uniform(state: &mut u64) -> f64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        (*state >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn brute_force(p: &Particles, domain: &Domain, skin: f64) -> Vec<(u32, u32)> {
+        let mut pairs = Vec::new();
+        for i in 0..p.len() {
+            for j in i + 1..p.len() {
+                let d = domain.minimum_image(p.x[i] - p.x[j]);
+                let reach = p.radius[i] + p.radius[j] + skin;
+                if d.norm_squared() <= reach * reach {
+                    pairs.push((i as u32, j as u32));
+                }
+            }
+        }
+        pairs
+    }
+
+    #[test]
+    fn cell_search_finds_exactly_the_brute_force_pairs_with_a_size_ratio_of_20() {
+        for periodic in [false, true] {
+            let b = if periodic {
+                Boundary::Periodic
+            } else {
+                Boundary::Fixed
+            };
+            let domain = Domain::new(Vec3::zeros(), Vec3::repeat(1.0), [[b; 2]; 3]);
+            let mut p = Particles::default();
+            let mut state = 0x9e3779b97f4a7c15u64;
+            for k in 0..600 {
+                let radius = if k % 50 == 0 { 0.04 } else { 0.002 };
+                let x = Vec3::new(
+                    uniform(&mut state),
+                    uniform(&mut state),
+                    uniform(&mut state),
+                );
+                p.push(NewParticle {
+                    id: 0,
+                    kind: 1,
+                    x,
+                    radius,
+                    density: 1.0,
+                });
+            }
+            let settings = NeighborSettings {
+                skin: 0.01,
+                ..NeighborSettings::default()
+            };
+            let mut found = find_pairs(&p, &domain, &settings, 1.0);
+            found.sort_unstable();
+            assert_eq!(
+                found,
+                brute_force(&p, &domain, 0.01),
+                "periodic = {periodic}"
+            );
+        }
+    }
+}

@@ -1,0 +1,39 @@
+//! Fix styles: one file per style, registered by name in [`registry`].
+
+pub mod gravity;
+pub mod nve_sphere;
+pub mod property_global;
+
+use crate::deck::args::Args;
+use crate::deck::diagnostic::DeckResult;
+use crate::engine::fix::Fix;
+use crate::engine::Simulation;
+use crate::registry::{liggghts_names, Registry};
+
+/// The part of a `fix ID group style` line every fix shares.
+#[derive(Clone, Debug)]
+pub struct FixHeader {
+    /// The fix ID.
+    pub id: String,
+    /// The group's name.
+    pub group: String,
+    /// The group's bit in the particles' masks.
+    pub group_bit: u32,
+}
+
+/// Builds a fix from its header and the words after the style name. It may record data in
+/// the simulation (a material property, a per-particle column) as it is defined.
+pub type FixCtor = fn(&mut Simulation, &FixHeader, Args) -> DeckResult<Box<dyn Fix>>;
+
+/// The table of fix styles.
+pub fn registry() -> Registry<FixCtor> {
+    let mut r: Registry<FixCtor> = Registry::new("fix style", "fix", liggghts_names::FIXES);
+    r.add("gravity", gravity::USAGE, gravity::new)
+        .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)
+        .add(
+            "property/global",
+            property_global::USAGE,
+            property_global::new,
+        );
+    r
+}

@@ -1,0 +1,18 @@
+//! wetdem: a discrete element simulator for wet granular matter that runs LIGGGHTS-style
+//! input decks.
+//!
+//! The flow of a run, one module per stage:
+//! deck text -> [`deck`] (words, substitution, variables, expressions, diagnostics)
+//! -> [`registry`] (name -> constructor per kind) -> [`commands`] -> [`engine`] state
+//! -> [`output`] (screen, log, thermo, dumps). [`session`] drives the deck through them.
+
+pub mod cli;
+pub mod commands;
+pub mod computes;
+pub mod deck;
+pub mod engine;
+pub mod fixes;
+pub mod output;
+pub mod regions;
+pub mod registry;
+pub mod session;

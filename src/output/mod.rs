@@ -1,0 +1,3 @@
+//! Everything wetdem writes: the screen and log streams (here), thermo, dumps and restarts.
+
+pub mod console;

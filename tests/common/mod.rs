@@ -1,0 +1,63 @@
+//! Runs the `wetdem` binary on decks written into a fresh temporary directory.
+#![allow(dead_code)] // each test binary uses a different subset of these helpers
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+/// What a run printed and how it ended.
+pub struct Run {
+    pub status: i32,
+    pub stdout: String,
+    pub stderr: String,
+    pub log: String,
+}
+
+/// Writes `files` (name, text) into a temporary directory, runs `wetdem ARGS` there and
+/// collects its output; `stdin` feeds standard input.
+pub fn run_in(files: &[(&str, &str)], args: &[&str], stdin: Option<&str>) -> Run {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    for (name, text) in files {
+        let path = dir.path().join(name);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    }
+    run_at(dir.path(), args, stdin)
+}
+
+/// Runs `wetdem ARGS` in `dir`.
+pub fn run_at(dir: &Path, args: &[&str], stdin: Option<&str>) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_wetdem"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("wetdem starts");
+    let mut input = child.stdin.take().unwrap();
+    input.write_all(stdin.unwrap_or("").as_bytes()).unwrap();
+    drop(input);
+    let out = child.wait_with_output().unwrap();
+    Run {
+        status: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        log: std::fs::read_to_string(dir.join("log.wetdem")).unwrap_or_default(),
+    }
+}
+
+/// Runs one deck named `in.deck` with `-in in.deck -log none` plus `extra` arguments.
+pub fn deck(text: &str, extra: &[&str]) -> Run {
+    let mut args = vec!["-in", "in.deck", "-log", "none"];
+    args.extend_from_slice(extra);
+    run_in(&[("in.deck", text)], &args, None)
+}
+
+/// The lines a run printed, without the banner.
+pub fn printed(run: &Run) -> Vec<&str> {
+    run.stdout
+        .lines()
+        .filter(|l| !l.starts_with("wetdem (Version"))
+        .collect()
+}

@@ -1,0 +1,209 @@
+//! Every class of deck error: located as file:line:column, the line shown with a caret,
+//! the expected form, a hint; exit status 1 (2 for command-line errors).
+
+mod common;
+use common::{deck, run_in};
+
+/// The first rendered diagnostic of a failed run (its first lines up to a blank line).
+fn first_error(stderr: &str) -> String {
+    stderr
+        .split("\n\n")
+        .next()
+        .unwrap_or("")
+        .lines()
+        .take_while(|l| !l.starts_with("check:"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn an_unknown_command_suggests_the_closest_name() {
+    let run = deck("units si\nvariabel x equal 1\n", &[]);
+    assert_eq!(run.status, 1);
+    assert_eq!(
+        first_error(&run.stderr),
+        "in.deck:2:1: error: unknown command 'variabel' (did you mean 'variable'?)
+ 2 | variabel x equal 1
+   | ^^^^^^^^"
+    );
+}
+
+#[test]
+fn a_liggghts_command_wetdem_lacks_is_named_as_not_supported_yet() {
+    let run = deck("write_restart file.rst\n", &[]);
+    assert_eq!(run.status, 1);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:1: error: not supported yet: write_restart\n"));
+}
+
+#[test]
+fn wrong_arity_points_past_the_last_word_and_shows_the_expected_form() {
+    let run = deck("timestep\n", &[]);
+    assert_eq!(run.status, 1);
+    assert_eq!(
+        first_error(&run.stderr),
+        "in.deck:1:9: error: 'timestep' needs 1 argument, found 0
+ 1 | timestep
+   |         ^
+  expected: timestep DT"
+    );
+    let run = deck("units si cgs\n", &[]);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:10: error: unexpected argument 'cgs': 'units' takes at most 1\n"));
+}
+
+#[test]
+fn a_number_that_does_not_parse_and_a_negative_value_are_located() {
+    let run = deck("timestep 1.0e-5x\n", &[]);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:10: error: expected a number for timestep, found '1.0e-5x'\n"));
+    let run = deck("timestep -1e-5\n", &[]);
+    assert!(
+        run.stderr
+            .starts_with("in.deck:1:10: error: timestep must be positive, found -0.00001\n"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn an_undefined_variable_is_reported_at_its_dollar_with_suggestions() {
+    let run = deck(
+        "variable steps equal 10\nprint \"x\"\ntimestep ${stepz}\n",
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert_eq!(
+        first_error(&run.stderr),
+        "in.deck:3:10: error: variable 'stepz' is not defined (did you mean 'steps'?)
+ 3 | timestep ${stepz}
+   |          ^^^^^^^^"
+    );
+}
+
+#[test]
+fn errors_inside_included_files_name_that_file_and_line() {
+    let run = run_in(
+        &[
+            ("in.deck", "units si\ninclude inc.txt\n"),
+            ("inc.txt", "# settings\n\ndimension 2\n"),
+        ],
+        &["-in", "in.deck", "-log", "none"],
+        None,
+    );
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr.starts_with(
+            "inc.txt:3:11: error: dimension 2 is not supported: wetdem simulates spheres in 3 dimensions\n"
+        ),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn an_unreadable_file_is_an_error_at_its_name() {
+    let run = deck("include missing.txt\n", &[]);
+    assert_eq!(run.status, 1);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:9: error: cannot read file 'missing.txt': "));
+    let run = run_in(&[], &["-in", "nowhere.deck", "-log", "none"], None);
+    assert_eq!(run.status, 1);
+    assert!(run
+        .stderr
+        .starts_with("error: cannot read input file 'nowhere.deck': "));
+}
+
+#[test]
+fn a_bad_keyword_choice_lists_the_choices_and_suggests() {
+    let run = deck("echo sceen\n", &[]);
+    assert_eq!(
+        first_error(&run.stderr),
+        "in.deck:1:6: error: expected echo style (none|screen|log|both), found 'sceen' (did you mean 'screen'?)
+ 1 | echo sceen
+   |      ^^^^^
+  expected: echo none|screen|log|both"
+    );
+}
+
+#[test]
+fn formula_errors_point_into_the_formula() {
+    let run = deck("variable a equal \"2*(3+4\"\n", &[]);
+    assert_eq!(run.status, 1);
+    let err = first_error(&run.stderr);
+    assert!(err.starts_with("in.deck:1:"), "{err}");
+    assert!(err.contains("invalid formula"), "{err}");
+    let run = deck("variable a equal sqr(2)\nprint \"$a\"\n", &[]);
+    assert!(run.stderr.contains("sqrt"), "{}", run.stderr);
+}
+
+#[test]
+fn a_label_that_does_not_exist_is_reported_at_the_jump() {
+    let run = deck("print a\njump SELF nowhere\nprint b\n", &[]);
+    assert_eq!(run.status, 1);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:2:11: error: label 'nowhere' not found in in.deck\n"));
+}
+
+#[test]
+fn unbalanced_quotes_and_dollar_without_name() {
+    let run = deck("print \"abc\n", &[]);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:7: error: unbalanced quotes"));
+    let run = deck("print $ x\n", &[]);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:1:7: error: '$' must be followed by a variable name\n"));
+}
+
+#[test]
+fn check_mode_reports_every_error_and_runs_nothing() {
+    let run = deck(
+        "units lj\nvariabel x equal 1\nprint \"still checked\" file should_not_exist.txt\ntimestep abc\n",
+        &["--check"],
+    );
+    assert_eq!(run.status, 1);
+    assert_eq!(run.stderr.matches(": error: ").count(), 3, "{}", run.stderr);
+    assert!(run.stderr.contains("check: 3 errors, 0 warnings"));
+}
+
+#[test]
+fn check_mode_bounds_loops_that_never_end() {
+    let run = deck("label a\nprint x screen no\njump SELF a\n", &["--check"]);
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr.contains("did not finish within"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn command_line_errors_exit_with_status_2() {
+    let run = run_in(&[], &["-in"], None);
+    assert_eq!(run.status, 2);
+    let run = run_in(&[], &["--bogus"], None);
+    assert_eq!(run.status, 2);
+    let run = run_in(&[], &["-echo", "loud"], None);
+    assert_eq!(run.status, 2);
+}
+
+#[test]
+fn help_lists_every_registered_command() {
+    let run = run_in(&[], &["-h"], None);
+    assert_eq!(run.status, 0);
+    for name in ["variable", "jump", "print", "timestep", "atom_modify"] {
+        assert!(run.stdout.contains(name), "{name} missing from -help");
+    }
+    let version = run_in(&[], &["--version"], None);
+    assert_eq!(
+        version.stdout.trim(),
+        concat!("wetdem ", env!("CARGO_PKG_VERSION"))
+    );
+}
