@@ -9,6 +9,7 @@
 pub mod cli;
 pub mod commands;
 pub mod computes;
+pub mod contact;
 pub mod deck;
 pub mod engine;
 pub mod fixes;

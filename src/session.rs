@@ -14,6 +14,7 @@ use crate::deck::variables::{Variable, Variables};
 use crate::deck::words::{split_words, strip_comment, Word};
 use crate::engine::Simulation;
 use crate::output::console::Console;
+use crate::output::thermo::Thermo;
 use crate::registry::Registry;
 use std::path::{Path, PathBuf};
 
@@ -27,7 +28,7 @@ pub enum Mode {
     Check,
 }
 
-/// Commands a `--check` pass may execute before it calls a loop unbounded.
+/// Default for [`Session::check_command_limit`].
 pub const CHECK_COMMAND_LIMIT: u64 = 1_000_000;
 
 /// How a session ended.
@@ -63,12 +64,16 @@ pub struct Session {
     pub console: Console,
     /// The simulation the commands build and run.
     pub sim: Simulation,
+    /// Thermo output settings.
+    pub thermo: Thermo,
     /// Run or check.
     pub mode: Mode,
     /// Number of errors reported.
     pub error_count: usize,
     /// Number of warnings reported.
     pub warning_count: usize,
+    /// Commands a `--check` pass may execute before it calls a loop unbounded.
+    pub check_command_limit: u64,
     commands: Registry<CommandFn>,
     stack: Vec<Frame>,
     skip_next_jump: bool,
@@ -85,9 +90,11 @@ impl Session {
             vars: Variables::default(),
             console,
             sim: Simulation::default(),
+            thermo: Thermo::default(),
             mode,
             error_count: 0,
             warning_count: 0,
+            check_command_limit: CHECK_COMMAND_LIMIT,
             commands: commands::registry(),
             stack: Vec::new(),
             skip_next_jump: false,
@@ -230,11 +237,11 @@ impl Session {
             return Ok(());
         }
         self.executed += 1;
-        if self.mode == Mode::Check && self.executed > CHECK_COMMAND_LIMIT {
+        if self.mode == Mode::Check && self.executed > self.check_command_limit {
             self.stack.clear();
             return Err(Diagnostic::error(format!(
-                "the deck did not finish within {CHECK_COMMAND_LIMIT} commands: a label/jump loop \
-                 does not end"
+                "the deck did not finish within {} commands: a label/jump loop does not end",
+                self.check_command_limit
             ))
             .at(words[0].loc, words[0].width)
             .hint("make sure each loop variable reaches its end through 'next'"));
@@ -349,6 +356,17 @@ impl Session {
             "variable '{name}' is not defined{}",
             did_you_mean(name, self.vars.names())
         )
+    }
+
+    /// The bit of the group a deck word names, or a located error with the closest names.
+    pub fn group_bit(&self, word: &Word) -> DeckResult<u32> {
+        self.sim.groups.bit(&word.text).ok_or_else(|| {
+            word.error(format!(
+                "group '{}' does not exist{}",
+                word.text,
+                did_you_mean(&word.text, self.sim.groups.names())
+            ))
+        })
     }
 
     /// The located error for a variable name that is not defined.

@@ -1,8 +1,15 @@
 //! Top-level commands: one function per command, registered by name in [`registry`].
 
 pub mod accepted;
+pub mod atoms;
+pub mod modify;
+pub mod neighbor;
+pub mod output;
+pub mod pair;
+pub mod run;
 pub mod script;
 pub mod settings;
+pub mod setup;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -33,6 +40,26 @@ pub fn registry() -> Registry<CommandFn> {
         .add("atom_modify", "atom_modify map array|hash [sort N BINSIZE]", accepted::atom_modify)
         .add("newton", "newton on|off [on|off]", accepted::newton)
         .add("communicate", "communicate single|multi [vel yes|no] [cutoff X]", accepted::communicate)
-        .add("processors", "processors Px|* Py|* Pz|*", accepted::processors);
+        .add("processors", "processors Px|* Py|* Pz|*", accepted::processors)
+        .add("atom_style", "atom_style granular|sphere", setup::atom_style)
+        .add("boundary", "boundary X Y Z  (each p, f, s, m or two of them)", setup::boundary)
+        .add("region", "region ID STYLE ARGS... [side in|out] [units box|lattice]", setup::region)
+        .add("lattice", "lattice STYLE SCALE [origin X Y Z] [orient D I J K] [spacing X Y Z] [a1|a2|a3 X Y Z] [basis X Y Z]", setup::lattice)
+        .add("create_box", "create_box N REGION-ID", setup::create_box)
+        .add("create_atoms", "create_atoms TYPE single X Y Z | box | region REGION-ID [units box|lattice]", atoms::create_atoms)
+        .add("set", "set atom|type|group|region ID KEYWORD VALUE ...", atoms::set)
+        .add("velocity", "velocity GROUP set VX VY VZ | zero linear | ramp VDIM VLO VHI DIM CLO CHI [units box|lattice] [sum yes|no]", atoms::velocity)
+        .add("fix", "fix ID GROUP STYLE ARGS...", modify::fix)
+        .add("unfix", "unfix ID", modify::unfix)
+        .add("compute", "compute ID GROUP STYLE ARGS...", modify::compute)
+        .add("uncompute", "uncompute ID", modify::uncompute)
+        .add("neighbor", "neighbor SKIN bin", neighbor::neighbor)
+        .add("neigh_modify", "neigh_modify [delay N] [every M] [check yes|no] [once yes|no] [exclude type M N | group G1 G2 | none]", neighbor::neigh_modify)
+        .add("pair_style", "pair_style gran model M [tangential T] [rolling_friction R] [cohesion C] [keywords] | none", pair::pair_style)
+        .add("pair_coeff", "pair_coeff * *", pair::pair_coeff)
+        .add("thermo", "thermo N", output::thermo)
+        .add("thermo_style", "thermo_style one | custom KEYWORD...", output::thermo_style)
+        .add("thermo_modify", "thermo_modify [lost error|warn|ignore] [norm yes|no] [format int|float|N FORMAT] [flush yes|no]", output::thermo_modify)
+        .add("run", "run N [upto] [pre yes|no] [post yes|no]", run::run);
     r
 }

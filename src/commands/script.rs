@@ -355,6 +355,7 @@ pub fn log(s: &mut Session, a: Args) -> DeckResult<()> {
 pub fn clear(s: &mut Session, a: Args) -> DeckResult<()> {
     a.expect_count(0, 0)?;
     s.sim = Simulation::default();
+    s.thermo = crate::output::thermo::Thermo::default();
     Ok(())
 }
 

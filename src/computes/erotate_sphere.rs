@@ -1,6 +1,6 @@
 //! `compute ID group erotate/sphere` (compute_erotate_sphere.html): rotational kinetic
-//! energy of spheres, `E = 0.2 * sum(|omega|^2 R^2 m)` = sum of 1/2 I omega^2 with
-//! I = 0.4 m R^2 (energy units). Summed first and scaled last, as LIGGGHTS does.
+//! energy of spheres, sum of 1/2 I omega^2 with I = 0.4 m R^2 (energy units); see
+//! [`Particles::rotational_energy`].
 
 use super::{Compute, ComputeHeader};
 use crate::deck::args::Args;
@@ -35,13 +35,6 @@ impl Compute for ErotateSphere {
     }
 
     fn scalar(&self, p: &Particles) -> Option<f64> {
-        let sum: f64 = (0..p.len())
-            .filter(|&i| p.mask[i] & self.group_bit != 0)
-            .map(|i| {
-                let w = p.omega[i];
-                (w.x * w.x + w.y * w.y + w.z * w.z) * p.radius[i] * p.radius[i] * p.mass[i]
-            })
-            .sum();
-        Some(0.5 * 0.4 * sum)
+        Some(p.rotational_energy(self.group_bit))
     }
 }

@@ -76,6 +76,27 @@ impl<'a> Evaluator<'a> {
         })
     }
 
+    /// Particle i's value of variable `name`: an atom-style formula evaluated for particle i,
+    /// or the value of any other style.
+    pub fn atom_value_of(&mut self, name: &str, i: usize) -> Result<f64, String> {
+        let formula = match self.vars.get(name) {
+            Some(Variable::Atom(formula)) => formula,
+            Some(_) => return self.variable_value(name),
+            None => return Err(format!("variable '{name}' is not defined")),
+        };
+        if self.depth >= MAX_DEPTH {
+            return Err(format!(
+                "variable '{name}' refers to itself through a chain of variables"
+            ));
+        }
+        self.depth += 1;
+        let value = expr::parse(formula)
+            .and_then(|e| e.eval_atom(self, i))
+            .map_err(|e| describe(formula, &e));
+        self.depth -= 1;
+        value.map_err(|m| format!("in variable '{name}': {m}"))
+    }
+
     /// The text of a `format`-style variable: `variable` evaluated and printed with `format`.
     pub fn formatted(&mut self, variable: &str, format: &str) -> Result<String, String> {
         let printf =
@@ -114,29 +135,41 @@ impl Context for Evaluator<'_> {
         self.sim.thermo_keyword(name)
     }
 
-    fn compute(&mut self, id: &str, _: Option<usize>, _: Option<usize>) -> Result<f64, String> {
-        Err(format!("compute ID '{id}' does not exist"))
+    fn compute(
+        &mut self,
+        id: &str,
+        index: Option<usize>,
+        atom: Option<usize>,
+    ) -> Result<f64, String> {
+        match atom {
+            None => self.sim.compute_value(id, index),
+            Some(_) => Err(format!(
+                "not supported yet: per-particle values of compute {id}"
+            )),
+        }
     }
 
-    fn fix(&mut self, id: &str, _: Option<usize>, _: Option<usize>) -> Result<f64, String> {
-        Err(format!("fix ID '{id}' does not exist"))
+    fn fix(&mut self, id: &str, index: Option<usize>, atom: Option<usize>) -> Result<f64, String> {
+        match atom {
+            None => self.sim.fix_value(id, index),
+            Some(i) => self.sim.fix_per_atom(id, index, i),
+        }
     }
 
     fn atom_value(&mut self, name: &str, atom_id: i64) -> Result<f64, String> {
-        Err(format!(
-            "{name}[{atom_id}]: there is no particle with ID {atom_id}"
-        ))
+        self.sim.atom_value(name, atom_id)
     }
 
-    fn atom_vector(&mut self, name: &str, _: usize) -> Result<f64, String> {
-        Err(format!(
-            "'{name}' is a per-particle value; there are no particles"
-        ))
+    fn atom_vector(&mut self, name: &str, i: usize) -> Result<f64, String> {
+        self.sim.atom_vector(name, i)
     }
 
     fn group_function(&mut self, name: &str, args: &[&str]) -> Result<f64, String> {
-        let group = args.first().copied().unwrap_or("");
-        Err(format!("{name}({group}): group '{group}' does not exist"))
+        self.sim.group_function(name, args)
+    }
+
+    fn atom_variable(&mut self, name: &str, i: usize) -> Result<f64, String> {
+        self.atom_value_of(name, i)
     }
 
     fn timestep_info(&mut self) -> TimestepInfo {

@@ -52,6 +52,8 @@ pub struct StepContext<'a> {
     pub step: i64,
     /// True during `run` set-up (forces computed once, contact histories not advanced).
     pub setup: bool,
+    /// SI units (else cgs), for the material sanity checks of contact models.
+    pub units_si: bool,
     /// The neighbour cutoff (largest contact distance plus skin, length): walls skip
     /// particles farther away than this.
     pub cut_neigh_max: f64,

@@ -8,6 +8,8 @@ pub mod groups;
 pub mod lattice;
 pub mod neighbor;
 pub mod particles;
+pub mod query;
+pub mod run;
 
 use crate::computes::Compute;
 use crate::deck::expr::TimestepInfo;
@@ -78,6 +80,10 @@ pub struct Simulation {
     pub fixes: Vec<Box<dyn Fix>>,
     /// Computes by ID.
     pub computes: IndexMap<String, Box<dyn Compute>>,
+    /// `pair_style gran ...`, if given.
+    pub pair: Option<run::PairStyle>,
+    /// What happens to particles that leave through a fixed boundary.
+    pub lost_policy: run::LostPolicy,
     /// When the session started, for `cpu`.
     started: Instant,
 }
@@ -107,6 +113,8 @@ impl Default for Simulation {
             neighbor_state: NeighborState::default(),
             fixes: Vec::new(),
             computes: IndexMap::new(),
+            pair: None,
+            lost_policy: run::LostPolicy::Error,
             started: Instant::now(),
         }
     }
@@ -139,11 +147,54 @@ impl Simulation {
             "dt" => self.dt,
             "time" => self.time(),
             "atoms" => self.particles.len() as f64,
+            "ke" => self.particles.translational_energy(1),
+            "erotate" => self.particles.rotational_energy(1),
+            "xlat" => self.lattice.spacing().x,
+            "ylat" => self.lattice.spacing().y,
+            "zlat" => self.lattice.spacing().z,
+            "fmax" => self
+                .particles
+                .f
+                .iter()
+                .flat_map(|f| [f.x.abs(), f.y.abs(), f.z.abs()])
+                .fold(0.0, f64::max),
+            "fnorm" => self
+                .particles
+                .f
+                .iter()
+                .map(|f| f.norm_squared())
+                .sum::<f64>()
+                .sqrt(),
+            "vol" | "lx" | "ly" | "lz" | "xlo" | "xhi" | "ylo" | "yhi" | "zlo" | "zhi" => {
+                let Some(d) = &self.domain else {
+                    return Some(Err(format!("'{name}' needs the box; create it first")));
+                };
+                match name {
+                    "vol" => d.volume(),
+                    "lx" => d.lengths().x,
+                    "ly" => d.lengths().y,
+                    "lz" => d.lengths().z,
+                    "xlo" => d.lo.x,
+                    "xhi" => d.hi.x,
+                    "ylo" => d.lo.y,
+                    "yhi" => d.hi.y,
+                    "zlo" => d.lo.z,
+                    _ => d.hi.z,
+                }
+            }
             "elapsed" | "elaplong" => (self.step - self.run_first_step) as f64,
             "cpu" => self.started.elapsed().as_secs_f64(),
             _ => return None,
         };
         Some(Ok(value))
+    }
+
+    /// Tells the fixes that particles were appended (their per-particle state grows).
+    pub fn particles_added(&mut self) {
+        let n = self.particles.len();
+        for fix in &mut self.fixes {
+            fix.grow(n);
+        }
     }
 
     /// Step information for the time-dependent formula functions (ramp, stagger, ...).

@@ -94,6 +94,11 @@ impl NeighborState {
         self.ago = 0;
     }
 
+    /// Whether the list was built for another set of particles (added or removed since).
+    pub fn is_stale(&self, p: &Particles) -> bool {
+        self.x_hold.len() != p.len()
+    }
+
     /// Called once per step after the first half of integration: decides whether to rebuild.
     /// The displacement test also catches non-finite positions.
     pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
@@ -142,7 +147,7 @@ pub fn find_pairs(
     domain: &Domain,
     settings: &NeighborSettings,
     range: f64,
-) -> Vec<(u32, u32)> {
+) -> Vec<(usize, usize)> {
     let n = p.len();
     if n < 2 {
         return Vec::new();
@@ -240,7 +245,7 @@ pub fn find_pairs(
                 let d = domain.minimum_image(p.x[i] - p.x[j]);
                 let reach = (p.radius[i] + p.radius[j]) * range + settings.skin;
                 if d.norm_squared() <= reach * reach {
-                    pairs.push((i as u32, j as u32));
+                    pairs.push((i, j));
                 }
             }
         }
@@ -278,14 +283,14 @@ mod tests {
         (*state >> 11) as f64 / (1u64 << 53) as f64
     }
 
-    fn brute_force(p: &Particles, domain: &Domain, skin: f64) -> Vec<(u32, u32)> {
+    fn brute_force(p: &Particles, domain: &Domain, skin: f64) -> Vec<(usize, usize)> {
         let mut pairs = Vec::new();
         for i in 0..p.len() {
             for j in i + 1..p.len() {
                 let d = domain.minimum_image(p.x[i] - p.x[j]);
                 let reach = p.radius[i] + p.radius[j] + skin;
                 if d.norm_squared() <= reach * reach {
-                    pairs.push((i as u32, j as u32));
+                    pairs.push((i, j));
                 }
             }
         }

@@ -219,6 +219,20 @@ impl Particles {
             .sum();
         0.5 * sum
     }
+
+    /// Kinetic energy of rotation of the particles in `group_bit`:
+    /// `1/2 * 0.4 * sum(|omega|^2 R^2 m)` (I = 0.4 m R^2), summed first and scaled last as
+    /// LIGGGHTS's compute erotate/sphere does.
+    pub fn rotational_energy(&self, group_bit: u32) -> f64 {
+        let sum: f64 = (0..self.len())
+            .filter(|&i| self.mask[i] & group_bit != 0)
+            .map(|i| {
+                let w = self.omega[i];
+                (w.x * w.x + w.y * w.y + w.z * w.z) * self.radius[i] * self.radius[i] * self.mass[i]
+            })
+            .sum();
+        0.5 * SPHERE_INERTIA * sum
+    }
 }
 
 /// Volume of a sphere, 4/3 pi r^3.

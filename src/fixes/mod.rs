@@ -3,6 +3,7 @@
 pub mod gravity;
 pub mod nve_sphere;
 pub mod property_global;
+pub mod wall_gran;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -34,6 +35,7 @@ pub fn registry() -> Registry<FixCtor> {
             "property/global",
             property_global::USAGE,
             property_global::new,
-        );
+        )
+        .add("wall/gran", wall_gran::USAGE, wall_gran::new);
     r
 }

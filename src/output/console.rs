@@ -32,16 +32,19 @@ impl Echo {
 /// The screen and log of a run.
 pub struct Console {
     screen: Option<Box<dyn Write>>,
+    errors: Option<Box<dyn Write>>,
     log: Option<File>,
     /// Where deck lines are echoed.
     pub echo: Echo,
 }
 
 impl Console {
-    /// A console writing to the given screen stream (None: `-screen none`) and no log.
+    /// A console writing to the given screen stream (None: `-screen none`), diagnostics to
+    /// standard error, and no log.
     pub fn new(screen: Option<Box<dyn Write>>) -> Self {
         Console {
             screen,
+            errors: Some(Box::new(io::stderr())),
             log: None,
             echo: Echo {
                 screen: false,
@@ -109,11 +112,20 @@ impl Console {
         }
     }
 
+    /// A console that writes nothing anywhere (for tests and fuzzing).
+    pub fn silent() -> Self {
+        Console {
+            errors: None,
+            ..Console::new(None)
+        }
+    }
+
     /// Writes a rendered diagnostic to standard error and the log.
     pub fn diagnostic(&mut self, rendered: &str) {
-        let mut err = io::stderr();
-        let _ = err.write_all(rendered.as_bytes());
-        let _ = err.flush();
+        if let Some(err) = self.errors.as_mut() {
+            let _ = err.write_all(rendered.as_bytes());
+            let _ = err.flush();
+        }
         if let Some(l) = self.log.as_mut() {
             let _ = l.write_all(rendered.as_bytes());
         }

@@ -103,6 +103,11 @@ impl<T> Registry<T> {
         self.entries.keys().copied()
     }
 
+    /// The LIGGGHTS names of this kind that are not implemented yet.
+    pub fn unsupported(&self) -> &'static [&'static str] {
+        self.unsupported
+    }
+
     /// Registered entries in registration order.
     pub fn entries(&self) -> impl Iterator<Item = &Entry<T>> {
         self.entries.values()

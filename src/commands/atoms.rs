@@ -1,0 +1,390 @@
+//! Commands that create particles and change their attributes: create_atoms, set, velocity.
+
+use crate::deck::args::Args;
+use crate::deck::diagnostic::{DeckResult, Diagnostic};
+use crate::deck::evaluate::Evaluator;
+use crate::deck::suggest::did_you_mean;
+use crate::deck::words::Word;
+use crate::engine::particles::{NewParticle, Vec3};
+use crate::regions::RegionContext;
+use crate::session::Session;
+
+/// Radius and density a new particle gets in LIGGGHTS's granular atom style: diameter 1,
+/// density 1 (set them with `set ... diameter D density RHO`).
+const DEFAULT_RADIUS: f64 = 0.5;
+/// See [`DEFAULT_RADIUS`].
+const DEFAULT_DENSITY: f64 = 1.0;
+
+/// `create_atoms TYPE single X Y Z | box | region ID [units box|lattice]`.
+pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
+    let domain = s.sim.domain.clone().ok_or_else(|| {
+        a.command
+            .error("create_atoms needs the box")
+            .hint("create the box first with create_box")
+    })?;
+    let kind = atom_type(s, &a, 0)?;
+    let style = a.choice(
+        1,
+        "create_atoms style",
+        &["single", "box", "region", "random"],
+    )?;
+    let (points, keywords_at) = match style {
+        "single" => {
+            let p = Vec3::new(a.f64(2, "x")?, a.f64(3, "y")?, a.f64(4, "z")?);
+            (vec![p], 5)
+        }
+        "box" | "region" => {
+            if !s.sim.lattice.has_points() {
+                return Err(a.words[1]
+                    .error("create_atoms box/region needs a lattice with points")
+                    .hint("define one first, e.g. 'lattice sc 0.004'"));
+            }
+            let region = if style == "region" {
+                let ctx = RegionContext::new(None, None, &s.sim.regions);
+                Some(ctx.region(a.word(2, "region ID")?)?)
+            } else {
+                None
+            };
+            let points = s
+                .sim
+                .lattice
+                .create_atoms_points(domain.lo, domain.hi, region);
+            (points, if style == "region" { 3 } else { 2 })
+        }
+        _ => return Err(a.words[1].error("not supported yet: create_atoms random")),
+    };
+    let mut units_lattice = true;
+    let mut i = keywords_at;
+    while i < a.len() {
+        match a.choice(
+            i,
+            "create_atoms keyword",
+            &["units", "remap", "basis", "all_in"],
+        )? {
+            "units" => units_lattice = a.choice(i + 1, "units", &["box", "lattice"])? == "lattice",
+            "remap" => {
+                a.yes_no(i + 1, "remap")?;
+                return Err(a.words[i].error("not supported yet: create_atoms remap"));
+            }
+            other => {
+                return Err(a.words[i].error(format!("not supported yet: create_atoms {other}")))
+            }
+        }
+        i += 2;
+    }
+    let scale = if style == "single" && units_lattice {
+        s.sim.lattice.spacing()
+    } else {
+        Vec3::repeat(1.0)
+    };
+    let mut created = 0;
+    for p in points {
+        let mut x = p.component_mul(&scale);
+        let mut image = [0; 3];
+        domain.wrap(&mut x, &mut image);
+        if style == "single" && !inside_box(&domain, &x) {
+            return Err(a.words[2].error(format!(
+                "the point ({} {} {}) is outside the box",
+                x.x, x.y, x.z
+            )));
+        }
+        s.sim.particles.push(NewParticle {
+            id: 0,
+            kind,
+            x,
+            radius: DEFAULT_RADIUS,
+            density: DEFAULT_DENSITY,
+        });
+        created += 1;
+    }
+    s.sim.particles_added();
+    s.console.line(&format!("Created {created} atoms"));
+    Ok(())
+}
+
+/// Whether x lies in the box in every non-periodic dimension (shrink-wrapped faces count as
+/// open: the box follows the particles).
+fn inside_box(domain: &crate::engine::domain::Domain, x: &Vec3) -> bool {
+    use crate::engine::domain::Boundary;
+    (0..3).all(|d| {
+        let lo_ok = matches!(domain.boundary[d][0], Boundary::Shrink) || x[d] >= domain.lo[d];
+        let hi_ok = matches!(domain.boundary[d][1], Boundary::Shrink) || x[d] <= domain.hi[d];
+        lo_ok && hi_ok
+    })
+}
+
+/// Argument `i` as an atom type between 1 and the number of types.
+fn atom_type(s: &Session, a: &Args, i: usize) -> DeckResult<u32> {
+    let t = a.i64(i, "atom type")?;
+    if t < 1 || t as usize > s.sim.ntypes {
+        return Err(a.words[i].error(format!(
+            "atom type {t} is out of range: the box has {} type(s)",
+            s.sim.ntypes
+        )));
+    }
+    Ok(t as u32)
+}
+
+/// Parses an ID range as LIGGGHTS writes it: `N`, `*`, `N*`, `*M`, `N*M`.
+fn id_range(word: &Word) -> DeckResult<(i64, i64)> {
+    let text = word.as_str();
+    let bad = || {
+        word.error(format!(
+            "expected an ID or a range like 1*10, found '{text}'"
+        ))
+    };
+    let parse = |t: &str, default: i64| -> DeckResult<i64> {
+        if t.is_empty() {
+            Ok(default)
+        } else {
+            t.parse().map_err(|_| bad())
+        }
+    };
+    match text.split_once('*') {
+        Some((lo, hi)) => Ok((parse(lo, i64::MIN)?, parse(hi, i64::MAX)?)),
+        None => {
+            let n = parse(text, 0)?;
+            Ok((n, n))
+        }
+    }
+}
+
+/// The particle indices a `set` or `velocity` selection names.
+fn select(s: &Session, style: &str, id: &Word) -> DeckResult<Vec<usize>> {
+    let p = &s.sim.particles;
+    let all = 0..p.len();
+    Ok(match style {
+        "atom" => {
+            let (lo, hi) = id_range(id)?;
+            all.filter(|&i| (lo..=hi).contains(&p.id[i])).collect()
+        }
+        "type" => {
+            let (lo, hi) = id_range(id)?;
+            all.filter(|&i| (lo..=hi).contains(&(p.kind[i] as i64)))
+                .collect()
+        }
+        "group" => {
+            let bit = s.group_bit(id)?;
+            all.filter(|&i| p.mask[i] & bit != 0).collect()
+        }
+        _ => {
+            let ctx = RegionContext::new(None, None, &s.sim.regions);
+            let region = ctx.region(id)?;
+            all.filter(|&i| region.contains(&p.x[i])).collect()
+        }
+    })
+}
+
+/// One value of a `set` keyword: a number, or an atom-style variable evaluated per particle.
+fn values(s: &Session, word: &Word, what: &str, selected: &[usize]) -> DeckResult<Vec<f64>> {
+    if let Some(name) = word.text.strip_prefix("v_") {
+        let mut ev = Evaluator::new(&s.vars, &s.sim);
+        return selected
+            .iter()
+            .map(|&i| ev.atom_value_of(name, i).map_err(|m| word.error(m)))
+            .collect();
+    }
+    let args = Args {
+        command: word,
+        words: std::slice::from_ref(word),
+    };
+    let v = args.f64(0, what)?;
+    Ok(vec![v; selected.len()])
+}
+
+/// `set atom|type|group|region ID KEYWORD VALUE ...` for type, diameter, density, mass,
+/// x y z, vx vy vz, omegax omegay omegaz, image, property/atom NAME. Prints
+/// `  N settings made for KEYWORD` per keyword, as LIGGGHTS does.
+pub fn set(s: &mut Session, a: Args) -> DeckResult<()> {
+    let style = a.choice(0, "set style", &["atom", "type", "group", "region", "mol"])?;
+    if style == "mol" {
+        return Err(a.words[0].error("wetdem has no molecules: use atom, type, group or region"));
+    }
+    let selected = select(s, style, a.word(1, "ID")?)?;
+    if a.len() < 4 {
+        let (loc, width) = a.end_loc();
+        return Err(Diagnostic::error("missing keyword and value").at(loc, width));
+    }
+    let mut i = 2;
+    while i < a.len() {
+        let keyword = a.choice(
+            i,
+            "set keyword",
+            &[
+                "type",
+                "diameter",
+                "density",
+                "mass",
+                "x",
+                "y",
+                "z",
+                "vx",
+                "vy",
+                "vz",
+                "omegax",
+                "omegay",
+                "omegaz",
+                "property/atom",
+            ],
+        )?;
+        let (name, value_word) = if keyword == "property/atom" {
+            (
+                Some(a.word(i + 1, "property name")?),
+                a.word(i + 2, "value")?,
+            )
+        } else {
+            (None, a.word(i + 1, "value")?)
+        };
+        if let Some(name) = name {
+            let props = &s.sim.particles.properties;
+            if props.get(&name.text).is_none() {
+                return Err(name
+                    .error(format!(
+                        "no per-particle property '{}' exists{}",
+                        name.text,
+                        did_you_mean(&name.text, props.names())
+                    ))
+                    .hint("per-particle properties are created by the fix that uses them, e.g. heat/gran creates Temp"));
+            }
+        }
+        let vals = values(s, value_word, keyword, &selected)?;
+        let p = &mut s.sim.particles;
+        for (&k, &v) in selected.iter().zip(&vals) {
+            match keyword {
+                "type" => {
+                    if v < 1.0 || v as usize > s.sim.ntypes || v.fract() != 0.0 {
+                        return Err(value_word.error(format!(
+                            "atom type {v} is out of range: the box has {} type(s)",
+                            s.sim.ntypes
+                        )));
+                    }
+                    p.kind[k] = v as u32;
+                }
+                "diameter" => {
+                    if v <= 0.0 {
+                        return Err(
+                            value_word.error(format!("diameter must be positive, found {v}"))
+                        );
+                    }
+                    p.set_radius(k, 0.5 * v);
+                }
+                "density" | "mass" if v <= 0.0 => {
+                    return Err(value_word.error(format!("{keyword} must be positive, found {v}")))
+                }
+                "density" => p.set_density(k, v),
+                "mass" => p.set_mass(k, v),
+                "x" => p.x[k].x = v,
+                "y" => p.x[k].y = v,
+                "z" => p.x[k].z = v,
+                "vx" => p.v[k].x = v,
+                "vy" => p.v[k].y = v,
+                "vz" => p.v[k].z = v,
+                "omegax" => p.omega[k].x = v,
+                "omegay" => p.omega[k].y = v,
+                "omegaz" => p.omega[k].z = v,
+                _ => {
+                    let name = name.expect("property/atom has a name");
+                    if let Some(column) = p.properties.get_mut(&name.text) {
+                        column.values[k * column.width] = v;
+                    }
+                }
+            }
+        }
+        s.console
+            .line(&format!("  {} settings made for {keyword}", selected.len()));
+        i += if keyword == "property/atom" { 3 } else { 2 };
+    }
+    Ok(())
+}
+
+/// `velocity GROUP set VX VY VZ | zero linear|angular | ramp ...` with `units box|lattice`
+/// (default lattice, as in LIGGGHTS) and `sum yes|no`.
+pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
+    let bit = s.group_bit(a.word(0, "group ID")?)?;
+    let style = a.choice(1, "velocity style", &["set", "zero", "ramp", "create"])?;
+    let n_args = match style {
+        "set" => 3,
+        "zero" => 1,
+        "ramp" => 6,
+        _ => return Err(a.words[1].error("not supported yet: velocity create (random velocities)")),
+    };
+    let mut units_lattice = true;
+    let mut sum = false;
+    let mut i = 2 + n_args;
+    while i < a.len() {
+        match a.choice(
+            i,
+            "velocity keyword",
+            &["units", "sum", "mom", "rot", "dist", "loop"],
+        )? {
+            "units" => units_lattice = a.choice(i + 1, "units", &["box", "lattice"])? == "lattice",
+            "sum" => sum = a.yes_no(i + 1, "sum")?,
+            other => {
+                return Err(a.words[i].error(format!(
+                    "velocity {other} applies to 'velocity create', which is not supported yet"
+                )))
+            }
+        }
+        i += 2;
+    }
+    let scale = if units_lattice {
+        s.sim.lattice.spacing()
+    } else {
+        Vec3::repeat(1.0)
+    };
+    let members: Vec<usize> = (0..s.sim.particles.len())
+        .filter(|&k| s.sim.particles.mask[k] & bit != 0)
+        .collect();
+    match style {
+        "set" => {
+            let mut components = [None; 3];
+            for (d, c) in components.iter_mut().enumerate() {
+                if a.words[2 + d].text != "NULL" {
+                    *c = Some(a.f64(2 + d, ["vx", "vy", "vz"][d])? * scale[d]);
+                }
+            }
+            let p = &mut s.sim.particles;
+            for &k in &members {
+                for (d, c) in components.iter().enumerate() {
+                    if let Some(v) = c {
+                        p.v[k][d] = if sum { p.v[k][d] + v } else { *v };
+                    }
+                }
+            }
+        }
+        "zero" => {
+            let mode = a.choice(2, "what to zero", &["linear", "angular"])?;
+            if mode == "angular" {
+                return Err(a.words[2].error("not supported yet: velocity zero angular"));
+            }
+            let p = &mut s.sim.particles;
+            let mass: f64 = members.iter().map(|&k| p.mass[k]).sum();
+            if mass > 0.0 {
+                let momentum: Vec3 = members.iter().map(|&k| p.v[k] * p.mass[k]).sum();
+                let vcm = momentum / mass;
+                for &k in &members {
+                    p.v[k] -= vcm;
+                }
+            }
+        }
+        _ => {
+            let dims = ["x", "y", "z"];
+            let vdim = a.choice(2, "velocity component", &["vx", "vy", "vz"])?;
+            let vd = dims.iter().position(|d| vdim.ends_with(d)).unwrap_or(0);
+            let (vlo, vhi) = (a.f64(3, "vlo")? * scale[vd], a.f64(4, "vhi")? * scale[vd]);
+            let dim = a.choice(5, "coordinate", &dims)?;
+            let cd = dims.iter().position(|d| *d == dim).unwrap_or(0);
+            let (clo, chi) = (a.f64(6, "clo")? * scale[cd], a.f64(7, "chi")? * scale[cd]);
+            if chi <= clo {
+                return Err(a.words[7].error("the coordinate range must have chi > clo"));
+            }
+            let p = &mut s.sim.particles;
+            for &k in &members {
+                let frac = ((p.x[k][cd] - clo) / (chi - clo)).clamp(0.0, 1.0);
+                let v = vlo + frac * (vhi - vlo);
+                p.v[k][vd] = if sum { p.v[k][vd] + v } else { v };
+            }
+        }
+    }
+    Ok(())
+}

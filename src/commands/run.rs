@@ -1,0 +1,161 @@
+//! `run N [upto] [pre yes|no] [post yes|no]` (run.html) and the printing of a run: thermo
+//! lines and LIGGGHTS's end-of-run summary.
+
+use crate::deck::args::Args;
+use crate::deck::diagnostic::{DeckResult, Diagnostic};
+use crate::deck::numfmt::format_g;
+use crate::deck::variables::Variables;
+use crate::engine::run::{RunOptions, RunOutput, RunSummary};
+use crate::engine::Simulation;
+use crate::output::console::Console;
+use crate::output::thermo::Thermo;
+use crate::session::{Mode, Session};
+
+/// Prints what a run reports: thermo lines and warnings.
+struct Printer<'a> {
+    console: &'a mut Console,
+    thermo: &'a Thermo,
+    vars: &'a Variables,
+    warnings: Vec<Diagnostic>,
+}
+
+impl RunOutput for Printer<'_> {
+    fn due(&self, sim: &Simulation, last: bool) -> bool {
+        last || (self.thermo.every > 0 && sim.step % self.thermo.every as i64 == 0)
+    }
+
+    fn write(&mut self, sim: &Simulation, first: bool, _last: bool) -> Result<(), String> {
+        if first {
+            self.console.line(&self.thermo.header());
+        }
+        let line = self.thermo.line(sim, self.vars)?;
+        self.console.line(&line);
+        Ok(())
+    }
+
+    fn warn(&mut self, warning: Diagnostic) {
+        self.warnings.push(warning);
+    }
+}
+
+/// `run N [upto] [pre yes|no] [post yes|no]`.
+pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
+    let n = a.count(0, "number of steps")?;
+    let mut upto = false;
+    let (mut pre, mut post) = (true, true);
+    let mut i = 1;
+    while i < a.len() {
+        match a.choice(
+            i,
+            "run keyword",
+            &["upto", "pre", "post", "start", "stop", "every"],
+        )? {
+            "upto" => {
+                upto = true;
+                i += 1;
+                continue;
+            }
+            "pre" => pre = a.yes_no(i + 1, "pre")?,
+            "post" => post = a.yes_no(i + 1, "post")?,
+            other => return Err(a.words[i].error(format!("not supported yet: run {other}"))),
+        }
+        i += 2;
+    }
+    let steps = if upto {
+        let target = n as i64;
+        if target < s.sim.step {
+            return Err(a.words[0].error(format!(
+                "run upto {target}: the simulation is already at step {}",
+                s.sim.step
+            )));
+        }
+        (target - s.sim.step) as u64
+    } else {
+        n
+    };
+    let mut printer = Printer {
+        console: &mut s.console,
+        thermo: &s.thermo,
+        vars: &s.vars,
+        warnings: Vec::new(),
+    };
+    if s.mode == Mode::Check {
+        let checked = s.sim.check_run(&mut printer);
+        let warnings = std::mem::take(&mut printer.warnings);
+        for w in warnings {
+            s.warn(w);
+        }
+        return checked;
+    }
+    let result = s.sim.run(RunOptions { steps, pre }, &mut printer);
+    let warnings = std::mem::take(&mut printer.warnings);
+    for w in warnings {
+        s.warn(w);
+    }
+    let summary = result?;
+    if post {
+        print_summary(s, &summary);
+    }
+    Ok(())
+}
+
+/// LIGGGHTS's end-of-run lines (loop time, time breakdown, neighbour statistics).
+fn print_summary(s: &mut Session, r: &RunSummary) {
+    let t = r.timings;
+    let total = t.total.as_secs_f64();
+    let natoms = s.sim.particles.len();
+    let pct = |d: std::time::Duration| {
+        if total > 0.0 {
+            100.0 * d.as_secs_f64() / total
+        } else {
+            0.0
+        }
+    };
+    let other = t.total.saturating_sub(t.pair + t.neigh + t.output);
+    let lines = [
+        format!(
+            "Loop time of {} on 1 procs for {} steps with {natoms} atoms",
+            format_g(total, 6),
+            r.steps
+        ),
+        String::new(),
+        format!(
+            "Pair  time (%) = {} ({})",
+            format_g(t.pair.as_secs_f64(), 6),
+            format_g(pct(t.pair), 6)
+        ),
+        format!(
+            "Neigh time (%) = {} ({})",
+            format_g(t.neigh.as_secs_f64(), 6),
+            format_g(pct(t.neigh), 6)
+        ),
+        format!(
+            "Outpt time (%) = {} ({})",
+            format_g(t.output.as_secs_f64(), 6),
+            format_g(pct(t.output), 6)
+        ),
+        format!(
+            "Other time (%) = {} ({})",
+            format_g(other.as_secs_f64(), 6),
+            format_g(pct(other), 6)
+        ),
+        String::new(),
+        format!("Total # of neighbors = {}", r.neighbors),
+        format!(
+            "Ave neighs/atom = {}",
+            format_g(
+                if natoms > 0 {
+                    r.neighbors as f64 / natoms as f64
+                } else {
+                    0.0
+                },
+                6
+            )
+        ),
+        format!("Neighbor list builds = {}", r.builds),
+        format!("Dangerous builds = {}", r.dangerous),
+    ];
+    for line in lines {
+        s.console.line(&line);
+    }
+}

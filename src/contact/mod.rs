@@ -1,0 +1,207 @@
+//! Granular contact models of `pair_style gran` and `fix wall/gran`, reproducing
+//! LIGGGHTS 3.8 bit for bit (docs/dev/liggghts-behaviour.md sections 0–6, 8).
+//!
+//! Structure: one file per sub-model under [`normal`], [`tangential`], [`rolling`],
+//! [`cohesion`] (surface model `default` in [`surface`]), each implementing a small trait;
+//! [`kernel::Kernel`] composes one of each generically, so a deck's combination is one
+//! monomorphised contact loop. [`build`] picks the combination once from a parsed
+//! [`spec::ModelSpec`] and returns it behind the [`ForceField`] trait object. Material
+//! tables come from [`materials`]; pair histories live in [`pair_list::PairList`], wall
+//! histories in [`wall::WallHistory`].
+//!
+//! Units: SI throughout (m, kg, s, N, Pa); the models themselves are unit-agnostic except
+//! for LIGGGHTS's SI/CGS sanity limits on material values.
+//!
+//! Not modelled (LIGGGHTS features that change `m*`): `fix freeze` groups and rigid bodies;
+//! `m* = m_i m_j/(m_i + m_j)` always (walls: `m_i`).
+
+pub mod cohesion;
+pub mod kernel;
+pub mod materials;
+pub mod normal;
+pub mod pair_list;
+pub mod record;
+pub mod rolling;
+pub mod spec;
+pub mod surface;
+pub mod tangential;
+pub mod wall;
+
+#[cfg(test)]
+mod physics_tests;
+#[cfg(test)]
+mod replay_tests;
+
+pub use kernel::Kernel;
+pub use materials::{MaterialChecks, Materials, PairTable};
+pub use pair_list::PairList;
+pub use spec::{
+    CohesionKind, ModelOptions, ModelSpec, NormalKind, RollingKind, SurfaceKind, TangentialKind,
+};
+pub use wall::{PrimitiveWall, WallGranSpec, WallHistory, WallShape};
+
+use crate::engine::domain::Domain;
+use crate::engine::global_properties::GlobalProperties;
+use crate::engine::particles::Particles;
+use cohesion::{CohesionModel, CohesionOff, Sjkr, Sjkr2};
+use normal::{Hertz, HertzStiffness, Hooke, HookeHysteresis, HookeStiffness, NormalModel};
+use rolling::{Cdt, Epsd, Epsd2, RollingModel, RollingOff};
+use tangential::{History, NoHistory, TangentialModel, TangentialOff};
+
+/// How one per-contact history value transforms when the two partners of a pair swap
+/// roles (owner i ↔ partner j) between neighbour-list builds (see [`pair_list`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HistorySlot {
+    /// Same value from both sides (e.g. hooke/hysteresis `δmax`).
+    Symmetric,
+    /// Negated from the other side (tangential shear `u`, rolling spring torque `M_old`).
+    Antisymmetric,
+}
+
+/// A contact model ready to compute forces: what the engine calls each step. Built once by
+/// [`build`]; the pair style and every `fix wall/gran` have their own.
+pub trait ForceField: Send + Sync {
+    /// The model specification it was built from.
+    fn spec(&self) -> &ModelSpec;
+
+    /// The sign rule of each per-contact history value; its length is the history length.
+    fn history_slots(&self) -> &[HistorySlot];
+
+    /// History doubles per contact (pair list entry or wall/particle).
+    fn history_len(&self) -> usize {
+        self.history_slots().len()
+    }
+
+    /// The interaction range as a multiple of `R_i + R_j` (1.0 for dry models): the
+    /// neighbour search must list pairs up to `factor (R_i + R_j) + skin` (LIGGGHTS
+    /// `contact_distance_factor`, doc 8).
+    fn contact_range_factor(&self) -> f64;
+
+    /// An empty pair list with this model's history layout and range.
+    fn new_pair_list(&self) -> PairList {
+        PairList::new(self.history_slots().to_vec(), self.contact_range_factor())
+    }
+
+    /// Zeroed wall history for `n` particles with this model's layout.
+    fn new_wall_history(&self, n: usize) -> WallHistory {
+        WallHistory::new(self.history_len(), n)
+    }
+
+    /// The pair loop (LIGGGHTS `PairGran::compute`, newton off): for every listed pair in
+    /// list order, evaluates the contact and adds `dF_i, dT_i` to particle i and
+    /// `dF_j, dT_j` to particle j. `update_history = false` for the `run` setup force
+    /// (doc 7.3). Forces and torques are added to `p.f`, `p.torque` (cleared by the caller).
+    fn compute_pairs(
+        &self,
+        p: &mut Particles,
+        pairs: &mut PairList,
+        domain: &Domain,
+        dt: f64,
+        update_history: bool,
+    );
+
+    /// One primitive wall (LIGGGHTS `FixWallGran::post_force`) for the particles in
+    /// `group_bit`, in particle order, with the rules of doc 1.4 (`gap > wall.cutneighmax`:
+    /// skipped; `gap <= 0`: contact; otherwise the history is zeroed).
+    fn compute_wall(
+        &self,
+        p: &mut Particles,
+        wall: &PrimitiveWall,
+        history: &mut WallHistory,
+        group_bit: u32,
+        dt: f64,
+        update_history: bool,
+    );
+
+    /// `Y*[itype][jtype]` (Pa, 1-based types) if the normal model uses it (hertz, hooke,
+    /// hooke/hysteresis); `fix check/timestep/gran` needs `Y*[t][t]`.
+    fn effective_youngs_modulus(&self, itype: u32, jtype: u32) -> Option<f64>;
+
+    /// 1.5 for Hertz-type normal models, 1 for Hooke-type (doc 1.6).
+    fn stress_strain_exponent(&self) -> f64;
+}
+
+/// Builds the force field of a parsed model line for `ntypes` atom types from the
+/// `fix property/global` values, with LIGGGHTS's sanity checks for the unit system
+/// (`units_si`: SI, else CGS limits). Errors name the missing or invalid property and the
+/// line that would define it.
+pub fn build(
+    spec: &ModelSpec,
+    props: &GlobalProperties,
+    ntypes: usize,
+    units_si: bool,
+) -> Result<Box<dyn ForceField>, String> {
+    build_with_checks(spec, props, ntypes, MaterialChecks::liggghts(units_si))
+}
+
+/// [`build`] with explicit sanity-check settings (`soft_particles` / `hard_particles`).
+pub fn build_with_checks(
+    spec: &ModelSpec,
+    props: &GlobalProperties,
+    ntypes: usize,
+    checks: MaterialChecks,
+) -> Result<Box<dyn ForceField>, String> {
+    if ntypes == 0 {
+        return Err("the contact model needs at least one atom type".into());
+    }
+    let m = Materials::new(props, ntypes, checks);
+    let o = &spec.options;
+    match spec.normal {
+        NormalKind::Hertz => with_normal(spec, &m, Hertz::new(o, &m)?),
+        NormalKind::Hooke => with_normal(spec, &m, Hooke::new(o, &m)?),
+        NormalKind::HertzStiffness => with_normal(spec, &m, HertzStiffness::new(o, &m)?),
+        NormalKind::HookeStiffness => with_normal(spec, &m, HookeStiffness::new(o, &m)?),
+        NormalKind::HookeHysteresis => with_normal(spec, &m, HookeHysteresis::new(o, &m)?),
+    }
+}
+
+type Built = Result<Box<dyn ForceField>, String>;
+
+fn with_normal<N: NormalModel>(spec: &ModelSpec, m: &Materials, n: N) -> Built {
+    match spec.tangential {
+        TangentialKind::Off => with_tangential(spec, m, n, TangentialOff),
+        TangentialKind::History => with_tangential(spec, m, n, History::new(m)?),
+        TangentialKind::NoHistory => with_tangential(spec, m, n, NoHistory::new(m)?),
+    }
+}
+
+fn with_tangential<N: NormalModel, T: TangentialModel>(
+    spec: &ModelSpec,
+    m: &Materials,
+    n: N,
+    t: T,
+) -> Built {
+    let o = &spec.options;
+    match spec.rolling {
+        RollingKind::Off => with_rolling(spec, m, n, t, RollingOff),
+        RollingKind::Cdt => with_rolling(spec, m, n, t, Cdt::new(o, m)?),
+        RollingKind::Epsd => with_rolling(spec, m, n, t, Epsd::new(o, m)?),
+        RollingKind::Epsd2 => with_rolling(spec, m, n, t, Epsd2::new(o, m)?),
+    }
+}
+
+fn with_rolling<N: NormalModel, T: TangentialModel, R: RollingModel>(
+    spec: &ModelSpec,
+    m: &Materials,
+    n: N,
+    t: T,
+    r: R,
+) -> Built {
+    let o = &spec.options;
+    match spec.cohesion {
+        CohesionKind::Off => finish(spec, m, n, t, r, CohesionOff),
+        CohesionKind::Sjkr => finish(spec, m, n, t, r, Sjkr::new(o, m)?),
+        CohesionKind::Sjkr2 => finish(spec, m, n, t, r, Sjkr2::new(o, m)?),
+    }
+}
+
+fn finish<N: NormalModel, T: TangentialModel, R: RollingModel, C: CohesionModel>(
+    spec: &ModelSpec,
+    m: &Materials,
+    n: N,
+    t: T,
+    r: R,
+    c: C,
+) -> Built {
+    Ok(Box::new(Kernel::new(*spec, m.ntypes(), n, t, r, c)))
+}

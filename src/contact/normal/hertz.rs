@@ -1,0 +1,74 @@
+//! `model hertz`: Hertz-Mindlin with damping from the restitution coefficient
+//! (docs/dev/liggghts-behaviour.md 1.1–1.3; manual gran_model_hertz).
+
+use super::{damped_spring, NormalModel};
+use crate::contact::materials::{Materials, PairTable, SQRT_FIVE_OVER_SIX};
+use crate::contact::record::Contact;
+use crate::contact::spec::ModelOptions;
+
+/// Hertz normal model. Per contact (doc 1.2, SI units):
+/// `s = sqrt(R* δ)`, `Sn = 2 Y* s`, `St = 8 G* s`, `kn = (4/3) Y* s`, `kt = St`,
+/// `gamman = -2 sqrt(5/6) β sqrt(Sn m*)`, `gammat = -2 sqrt(5/6) β sqrt(St m*)` (0 with
+/// `tangential_damping off`), `Fn = -gamman v_n + kn δ` (doc 1.3).
+#[derive(Clone, Debug)]
+pub struct Hertz {
+    /// `Y*` per type pair (Pa).
+    pub yeff: PairTable,
+    /// `G*` per type pair (Pa).
+    pub geff: PairTable,
+    /// `β = ln e / sqrt(ln² e + π²)` per type pair (dimensionless, < 0).
+    pub beta: PairTable,
+    /// `tangential_damping` (default on).
+    pub tangential_damping: bool,
+    /// `limitForce` (default off): no attractive normal force.
+    pub limit_force: bool,
+}
+
+impl Hertz {
+    /// Builds the tables from `youngsModulus`, `poissonsRatio`, `coefficientRestitution`.
+    pub fn new(options: &ModelOptions, m: &Materials) -> Result<Self, String> {
+        let who = "model hertz";
+        Ok(Hertz {
+            yeff: m.effective_youngs_modulus(who)?,
+            geff: m.effective_shear_modulus(who)?,
+            beta: m.beta(who)?,
+            tangential_damping: options.tangential_damping,
+            limit_force: options.limit_force,
+        })
+    }
+}
+
+impl NormalModel for Hertz {
+    const NAME: &'static str = "hertz";
+
+    #[inline]
+    fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
+        let yeff = self.yeff.at(c.tp);
+        let geff = self.geff.at(c.tp);
+        let beta = self.beta.at(c.tp);
+        let sqrtval = (c.reff * c.deltan).sqrt();
+        let sn = 2.0 * yeff * sqrtval;
+        let st = 8.0 * geff * sqrtval;
+        let kn = 4.0 / 3.0 * yeff * sqrtval;
+        let kt = st;
+        let gamman = -2.0 * SQRT_FIVE_OVER_SIX * beta * (sn * c.meff).sqrt();
+        let gammat = if self.tangential_damping {
+            -2.0 * SQRT_FIVE_OVER_SIX * beta * (st * c.meff).sqrt()
+        } else {
+            0.0
+        };
+        c.fn_ = damped_spring(gamman, c.vn, kn, c.deltan, self.limit_force);
+        c.kn = kn;
+        c.kt = kt;
+        c.gamman = gamman;
+        c.gammat = gammat;
+    }
+
+    fn stress_strain_exponent(&self) -> f64 {
+        1.5
+    }
+
+    fn effective_youngs_modulus(&self, tp: usize) -> Option<f64> {
+        Some(self.yeff.at(tp))
+    }
+}

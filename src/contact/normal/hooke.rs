@@ -1,0 +1,89 @@
+//! `model hooke`: linear spring with stiffness from a characteristic impact velocity
+//! (docs/dev/liggghts-behaviour.md 2.1; manual gran_model_hooke).
+
+use super::{damped_spring, NormalModel};
+use crate::contact::materials::{Materials, PairTable};
+use crate::contact::record::Contact;
+use crate::contact::spec::ModelOptions;
+
+/// The `ktToKnUser` factor, the literal LIGGGHTS uses for 2/7 (doc 2.1).
+pub const KT_TO_KN_USER: f64 = 0.285714286;
+
+/// `kn = (16/15) s Y* (15 m* v_c² / (16 s Y*))^0.2` with `s = sqrt(R*)` (N/m), evaluated
+/// `((16/15)·s)·Y*·pow((((15·m*)·v_c)·v_c) / ((16·s)·Y*), 0.2)` (doc 2.1). Independent of δ.
+#[inline]
+pub fn hooke_kn(reff: f64, meff: f64, yeff: f64, char_vel: f64) -> f64 {
+    let sqrtval = reff.sqrt();
+    16.0 / 15.0
+        * sqrtval
+        * yeff
+        * (15.0 * meff * char_vel * char_vel / (16.0 * sqrtval * yeff)).powf(0.2)
+}
+
+/// Hooke normal model (doc 2.1, SI units): `kn` from [`hooke_kn`], `kt = kn`
+/// (`ktToKnUser on`: `kt = 0.285714286 kn`), `L = ln e`,
+/// `gamman = sqrt(4 m* kn L² / (L² + π²))`, `gammat = gamman` (0 with
+/// `tangential_damping off`), `Fn = -gamman v_n + kn δ`.
+#[derive(Clone, Debug)]
+pub struct Hooke {
+    /// `Y*` per type pair (Pa).
+    pub yeff: PairTable,
+    /// `ln e` per type pair.
+    pub log_e: PairTable,
+    /// `characteristicVelocity` (m/s).
+    pub char_vel: f64,
+    /// `ktToKnUser` (default off).
+    pub kt_to_kn_user: bool,
+    /// `tangential_damping` (default on).
+    pub tangential_damping: bool,
+    /// `limitForce` (default off).
+    pub limit_force: bool,
+}
+
+impl Hooke {
+    /// Builds the tables from `youngsModulus`, `poissonsRatio`, `coefficientRestitution`,
+    /// `characteristicVelocity`.
+    pub fn new(options: &ModelOptions, m: &Materials) -> Result<Self, String> {
+        let who = "model hooke";
+        Ok(Hooke {
+            yeff: m.effective_youngs_modulus(who)?,
+            char_vel: m.characteristic_velocity(who)?,
+            log_e: m.log_restitution(who)?,
+            kt_to_kn_user: options.kt_to_kn_user,
+            tangential_damping: options.tangential_damping,
+            limit_force: options.limit_force,
+        })
+    }
+}
+
+impl NormalModel for Hooke {
+    const NAME: &'static str = "hooke";
+
+    #[inline]
+    fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
+        let yeff = self.yeff.at(c.tp);
+        let kn = hooke_kn(c.reff, c.meff, yeff, self.char_vel);
+        let mut kt = kn;
+        if self.kt_to_kn_user {
+            kt *= KT_TO_KN_USER;
+        }
+        let l = self.log_e.at(c.tp);
+        let l2 = l * l;
+        let pi = std::f64::consts::PI;
+        let gamman = (4.0 * c.meff * kn * l2 / (l2 + pi * pi)).sqrt();
+        let gammat = if self.tangential_damping { gamman } else { 0.0 };
+        c.fn_ = damped_spring(gamman, c.vn, kn, c.deltan, self.limit_force);
+        c.kn = kn;
+        c.kt = kt;
+        c.gamman = gamman;
+        c.gammat = gammat;
+    }
+
+    fn stress_strain_exponent(&self) -> f64 {
+        1.0
+    }
+
+    fn effective_youngs_modulus(&self, tp: usize) -> Option<f64> {
+        Some(self.yeff.at(tp))
+    }
+}

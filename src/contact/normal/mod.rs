@@ -1,0 +1,63 @@
+//! Normal contact models (`model ...` of `pair_style gran` and `fix wall/gran`),
+//! docs/dev/liggghts-behaviour.md sections 1 and 2; manual pages gran_model_*.
+//!
+//! A normal model sets `Fn`, `kn`, `kt`, `gamman`, `gammat` in the shared [`Contact`] record;
+//! the kernel then adds `Fn n` to the force accumulator (doc 1.3) before cohesion.
+
+pub mod hertz;
+pub mod hertz_stiffness;
+pub mod hooke;
+pub mod hooke_hysteresis;
+pub mod hooke_stiffness;
+
+pub use hertz::Hertz;
+pub use hertz_stiffness::HertzStiffness;
+pub use hooke::Hooke;
+pub use hooke_hysteresis::HookeHysteresis;
+pub use hooke_stiffness::HookeStiffness;
+
+use super::record::Contact;
+use super::HistorySlot;
+
+/// A normal contact law. Implementations are plain data (material tables and switches);
+/// the kernel is generic over them, so the calls are inlined.
+pub trait NormalModel: Send + Sync + 'static {
+    /// The model's name as written after `model`.
+    const NAME: &'static str;
+    /// The per-contact history values this model keeps (doubles, at the start of the
+    /// contact's history block).
+    const HISTORY: &'static [HistorySlot] = &[];
+
+    /// Evaluates a touching contact (`δ > 0`, pair `r² < (R_i+R_j)²`, wall `gap <= 0`):
+    /// sets `c.fn_` (N), `c.kn`, `c.kt` (N/m), `c.gamman`, `c.gammat` (kg/s).
+    fn touching(&self, c: &mut Contact, history: &mut [f64]);
+
+    /// A pair that is close but not touching (only with a cohesion range factor > 1):
+    /// LIGGGHTS's `surfacesClose` hook, e.g. hooke/hysteresis resets `δmax`.
+    #[inline]
+    fn close(&self, _history: &mut [f64]) {}
+
+    /// Exponent of the stress-strain law: 1.5 for Hertz-type, 1 for Hooke-type models
+    /// (doc 1.6; used by heat conduction and similar features).
+    fn stress_strain_exponent(&self) -> f64;
+
+    /// The effective Young's modulus `Y*` (Pa) for a pair index, if this model uses one
+    /// (hertz, hooke, hooke/hysteresis); used by `fix check/timestep/gran`.
+    fn effective_youngs_modulus(&self, _tp: usize) -> Option<f64> {
+        None
+    }
+}
+
+/// `Fn = (-gamman v_n) + kn δ`, set to 0 when negative if `limit_force` (doc 1.3):
+/// the damping term first, then the elastic term, then summed.
+#[inline]
+pub fn damped_spring(gamman: f64, vn: f64, kn: f64, deltan: f64, limit_force: bool) -> f64 {
+    let damping = -gamman * vn;
+    let elastic = kn * deltan;
+    let f = damping + elastic;
+    if limit_force && f < 0.0 {
+        0.0
+    } else {
+        f
+    }
+}

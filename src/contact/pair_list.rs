@@ -1,0 +1,312 @@
+//! The granular half neighbour list with per-pair contact history
+//! (docs/dev/liggghts-behaviour.md sections 3.1 and 8; LIGGGHTS `neigh_gran.cpp`,
+//! `fix_contact_history.cpp`).
+//!
+//! Each candidate pair is stored once, under its owner `i` (CSR: the partners of `i` are
+//! `partners[offsets[i]..offsets[i+1]]`), with `history_len` doubles. The neighbour search
+//! (cell lists, skin) is not part of this module: [`PairList::rebuild`] receives the candidate
+//! pairs it found.
+//!
+//! # History carry-over at a rebuild
+//! LIGGGHTS copies the history of a pair into the new list only if the pair was in the old
+//! list (its contact flag set — flags are never cleared) **and** is currently within the
+//! interaction range, `r² < ((R_i+R_j)·cdf)²` with `cdf` the contact distance factor (1 for
+//! dry models, so: iff touching at rebuild time); every other pair starts from zero. Pairs
+//! are matched by the two particle IDs, so particle re-ordering between builds is harmless.
+//! Between rebuilds a pair that separates keeps its stale history in its slot and reuses it
+//! if it touches again (doc 3.1).
+//!
+//! # Sign convention
+//! The history is stored from the owner's point of view. Some values are antisymmetric
+//! under exchanging i and j: the tangential shear displacement `u` (doc 3.1: the partner's
+//! copy is `-u`, LIGGGHTS newton-sign flag 1) and the epsd/epsd2 rolling spring torque
+//! `M_old` (`T_i -= M`, `T_j += M`). When a rebuilt list stores a pair as (j, i) that the old
+//! list stored as (i, j), those values are negated ([`HistorySlot::Antisymmetric`]); symmetric
+//! ones (hooke/hysteresis `δmax`) are copied as they are.
+//!
+//! [`HistorySlot::Antisymmetric`]: super::HistorySlot::Antisymmetric
+
+use std::collections::HashMap;
+use std::ops::Range;
+
+use super::kernel::pair_delta;
+use super::HistorySlot;
+use crate::engine::domain::Domain;
+use crate::engine::particles::Particles;
+
+/// The granular pair list (CSR) with per-pair history.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PairList {
+    history_len: usize,
+    slots: Vec<HistorySlot>,
+    range_factor: f64,
+    offsets: Vec<usize>,
+    partners: Vec<usize>,
+    ids: Vec<[i64; 2]>,
+    history: Vec<f64>,
+}
+
+impl PairList {
+    /// An empty list whose pairs carry one history value per entry of `slots`, for models
+    /// interacting up to `range_factor (R_i + R_j)` (1 for dry models).
+    pub fn new(slots: Vec<HistorySlot>, range_factor: f64) -> Self {
+        PairList {
+            history_len: slots.len(),
+            slots,
+            range_factor,
+            offsets: vec![0],
+            partners: Vec::new(),
+            ids: Vec::new(),
+            history: Vec::new(),
+        }
+    }
+
+    /// History doubles per pair.
+    pub fn history_len(&self) -> usize {
+        self.history_len
+    }
+
+    /// The sign rule of each history value.
+    pub fn slots(&self) -> &[HistorySlot] {
+        &self.slots
+    }
+
+    /// The interaction range factor the carry-over rule uses.
+    pub fn range_factor(&self) -> f64 {
+        self.range_factor
+    }
+
+    /// Number of pairs (LIGGGHTS's "Total # of neighbors" for the granular list).
+    pub fn len(&self) -> usize {
+        self.partners.len()
+    }
+
+    /// Whether there are no pairs.
+    pub fn is_empty(&self) -> bool {
+        self.partners.is_empty()
+    }
+
+    /// Number of particles the list was built for.
+    pub fn owners(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// The entry indices of owner `i`.
+    pub fn range_of(&self, i: usize) -> Range<usize> {
+        self.offsets[i]..self.offsets[i + 1]
+    }
+
+    /// The partners of owner `i`, in list order.
+    pub fn partners_of(&self, i: usize) -> &[usize] {
+        &self.partners[self.range_of(i)]
+    }
+
+    /// The partner index of entry `k`.
+    pub fn partner(&self, k: usize) -> usize {
+        self.partners[k]
+    }
+
+    /// The IDs `[id_i, id_j]` of entry `k` at the last build.
+    pub fn ids(&self, k: usize) -> [i64; 2] {
+        self.ids[k]
+    }
+
+    /// The history of entry `k` (owner's point of view).
+    pub fn history(&self, k: usize) -> &[f64] {
+        &self.history[k * self.history_len..(k + 1) * self.history_len]
+    }
+
+    /// The history of entry `k`, writable.
+    pub fn history_mut(&mut self, k: usize) -> &mut [f64] {
+        &mut self.history[k * self.history_len..(k + 1) * self.history_len]
+    }
+
+    /// The entry of the pair with particle IDs `a`, `b` and whether it is stored as
+    /// (b, a) (then antisymmetric values must be negated for the (a, b) view).
+    pub fn find(&self, a: i64, b: i64) -> Option<(usize, bool)> {
+        self.ids
+            .iter()
+            .position(|&p| p == [a, b])
+            .map(|k| (k, false))
+            .or_else(|| {
+                self.ids
+                    .iter()
+                    .position(|&p| p == [b, a])
+                    .map(|k| (k, true))
+            })
+    }
+
+    /// The CSR arrays and the history for the force loop: `(offsets, partners, history,
+    /// history_len)`; entry k's history is `history[k*len..(k+1)*len]`.
+    pub(crate) fn parts_mut(&mut self) -> (&[usize], &[usize], &mut [f64], usize) {
+        (
+            &self.offsets,
+            &self.partners,
+            &mut self.history,
+            self.history_len,
+        )
+    }
+
+    /// Installs a newly built list: `new_pairs` are the candidate pairs `(i, j)` (particle
+    /// indices into `particles`, each unordered pair at most once, owner first) in the order
+    /// the neighbour search produced them; they are grouped by owner keeping that order.
+    /// Histories are carried over from the current list by the rule in the module
+    /// documentation, using the current positions and radii; `domain` supplies periodic
+    /// images (the same minimum-image convention as the force loop).
+    pub fn rebuild(
+        &mut self,
+        new_pairs: &[(usize, usize)],
+        particles: &Particles,
+        domain: &Domain,
+    ) {
+        let n = particles.len();
+        let old: HashMap<[i64; 2], usize> = self
+            .ids
+            .iter()
+            .enumerate()
+            .map(|(k, &ids)| (ids, k))
+            .collect();
+        let mut counts = vec![0usize; n + 1];
+        for &(i, j) in new_pairs {
+            assert!(
+                i < n && j < n && i != j,
+                "invalid pair ({i}, {j}) for {n} particles"
+            );
+            counts[i + 1] += 1;
+        }
+        for i in 0..n {
+            counts[i + 1] += counts[i];
+        }
+        let offsets = counts.clone();
+        let mut next = counts;
+        let total = new_pairs.len();
+        let h = self.history_len;
+        let mut partners = vec![0usize; total];
+        let mut ids = vec![[0i64; 2]; total];
+        let mut history = vec![0.0; total * h];
+        for &(i, j) in new_pairs {
+            let k = next[i];
+            next[i] += 1;
+            partners[k] = j;
+            let pair_ids = [particles.id[i], particles.id[j]];
+            ids[k] = pair_ids;
+            if h == 0 {
+                continue;
+            }
+            let d = pair_delta(domain, &particles.x[i], &particles.x[j]);
+            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+            let range = (particles.radius[i] + particles.radius[j]) * self.range_factor;
+            if rsq >= range * range {
+                continue;
+            }
+            let (source, swapped) = match old.get(&pair_ids) {
+                Some(&k_old) => (k_old, false),
+                None => match old.get(&[pair_ids[1], pair_ids[0]]) {
+                    Some(&k_old) => (k_old, true),
+                    None => continue,
+                },
+            };
+            let from = &self.history[source * h..(source + 1) * h];
+            let to = &mut history[k * h..(k + 1) * h];
+            for ((t, &f), slot) in to.iter_mut().zip(from).zip(&self.slots) {
+                *t = if swapped && *slot == HistorySlot::Antisymmetric {
+                    -f
+                } else {
+                    f
+                };
+            }
+        }
+        self.offsets = offsets;
+        self.partners = partners;
+        self.ids = ids;
+        self.history = history;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::domain::Boundary;
+    use crate::engine::particles::{NewParticle, Vec3};
+
+    fn particles(xs: &[f64]) -> Particles {
+        let mut p = Particles::default();
+        for &x in xs {
+            p.push(NewParticle {
+                id: 0,
+                kind: 1,
+                x: Vec3::new(x, 0.0, 0.0),
+                radius: 0.5,
+                density: 1.0,
+            });
+        }
+        p
+    }
+
+    fn domain() -> Domain {
+        Domain::new(
+            Vec3::new(-10.0, -10.0, -10.0),
+            Vec3::new(10.0, 10.0, 10.0),
+            [[Boundary::Fixed; 2]; 3],
+        )
+    }
+
+    #[test]
+    fn csr_groups_by_owner_in_given_order() {
+        let p = particles(&[0.0, 0.9, 1.8, 5.0]);
+        let mut list = PairList::new(vec![HistorySlot::Antisymmetric], 1.0);
+        list.rebuild(&[(1, 2), (0, 2), (0, 1)], &p, &domain());
+        assert_eq!(list.len(), 3);
+        assert_eq!(list.partners_of(0), &[2, 1]);
+        assert_eq!(list.partners_of(1), &[2]);
+        assert!(list.partners_of(3).is_empty());
+        let seen: Vec<(usize, usize)> = (0..list.owners())
+            .flat_map(|i| list.range_of(i).map(move |k| (i, k)))
+            .map(|(i, k)| (i, list.partner(k)))
+            .collect();
+        assert_eq!(seen, vec![(0, 2), (0, 1), (1, 2)]);
+    }
+
+    #[test]
+    fn history_is_carried_only_for_touching_pairs_and_negated_on_swap() {
+        let mut p = particles(&[0.0, 0.9, 3.0]);
+        let slots = vec![
+            HistorySlot::Antisymmetric,
+            HistorySlot::Symmetric,
+            HistorySlot::Antisymmetric,
+        ];
+        let mut list = PairList::new(slots, 1.0);
+        let d = domain();
+        list.rebuild(&[(0, 1), (1, 2)], &p, &d);
+        list.history_mut(0).copy_from_slice(&[1.0, 2.0, -3.0]);
+        list.history_mut(1).copy_from_slice(&[4.0, 5.0, 6.0]);
+        // particle 1 (id 2) touches id 1; id 3 moved away from id 2; roles of (1,2) swap
+        p.x[2].x = 3.5;
+        list.rebuild(&[(1, 0), (2, 1)], &p, &d);
+        let (k, swapped) = list.find(2, 1).unwrap();
+        assert!(!swapped);
+        assert_eq!(list.history(k), &[-1.0, 2.0, 3.0]);
+        let (k, _) = list.find(3, 2).unwrap();
+        assert_eq!(list.history(k), &[0.0, 0.0, 0.0], "not touching: dropped");
+        // after re-ordering the particles the IDs still match
+        p.reorder(&[1, 0, 2]);
+        list.rebuild(&[(0, 1)], &p, &d);
+        assert_eq!(list.ids(0), [2, 1]);
+        assert_eq!(list.history(0), &[-1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn range_factor_widens_the_carry_over() {
+        let p = particles(&[0.0, 1.05]);
+        let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.1);
+        list.rebuild(&[(0, 1)], &p, &domain());
+        list.history_mut(0)[0] = 7.0;
+        list.rebuild(&[(0, 1)], &p, &domain());
+        assert_eq!(list.history(0), &[7.0]);
+        let mut dry = PairList::new(vec![HistorySlot::Symmetric], 1.0);
+        dry.rebuild(&[(0, 1)], &p, &domain());
+        dry.history_mut(0)[0] = 7.0;
+        dry.rebuild(&[(0, 1)], &p, &domain());
+        assert_eq!(dry.history(0), &[0.0]);
+    }
+}

@@ -1,0 +1,506 @@
+//! Physics checks of the contact models against independently derived values (closed-form
+//! contact mechanics, hand evaluation of the manual's formulas). Each test states its
+//! tolerance and why.
+
+use std::f64::consts::PI;
+
+use super::replay_tests::{model, per_pair, per_type, properties, Sim};
+use super::{build, ForceField, PairList};
+use crate::engine::domain::{Boundary, Domain};
+use crate::engine::global_properties::{GlobalProperties, GlobalValue};
+use crate::engine::particles::{NewParticle, Particles, Vec3};
+
+fn materials(e: f64, mu: f64) -> GlobalProperties {
+    properties(&[
+        ("youngsModulus", per_type(&[5.0e6])),
+        ("poissonsRatio", per_type(&[0.45])),
+        ("coefficientRestitution", per_pair(1, &[e])),
+        ("coefficientFriction", per_pair(1, &[mu])),
+        ("coefficientRollingFriction", per_pair(1, &[0.05])),
+        ("coefficientRollingViscousDamping", per_pair(1, &[0.3])),
+        ("cohesionEnergyDensity", per_pair(1, &[3.0e5])),
+        ("characteristicVelocity", GlobalValue::Scalar(1.0)),
+        ("kn", per_pair(1, &[2.0e4])),
+        ("kt", per_pair(1, &[1.0e4])),
+        ("gamman", per_pair(1, &[50.0])),
+        ("gammat", per_pair(1, &[20.0])),
+        ("coefficientMaxElasticStiffness", per_pair(1, &[3.0])),
+        ("coefficientAdhesionStiffness", per_pair(1, &[0.5])),
+        ("coefficientPlasticityDepth", per_pair(1, &[0.1])),
+    ])
+}
+
+fn domain() -> Domain {
+    Domain::new(
+        Vec3::new(-1.0, -1.0, -1.0),
+        Vec3::new(1.0, 1.0, 1.0),
+        [[Boundary::Fixed; 2]; 3],
+    )
+}
+
+/// Two spheres of radius `r1`, `r2` (density 2500) along x with surface overlap `delta`,
+/// particle 0 on the left; velocities and spins as given.
+fn pair(r1: f64, r2: f64, delta: f64, v: [Vec3; 2], w: [Vec3; 2]) -> Particles {
+    let mut p = Particles::default();
+    let xs = [0.0, r1 + r2 - delta];
+    for (k, (&x, r)) in xs.iter().zip([r1, r2]).enumerate() {
+        let i = p.push(NewParticle {
+            id: 0,
+            kind: 1,
+            x: Vec3::new(x, 0.0, 0.0),
+            radius: r,
+            density: 2500.0,
+        });
+        p.v[i] = v[k];
+        p.omega[i] = w[k];
+    }
+    p
+}
+
+fn force_field(line: &str, props: &GlobalProperties) -> Box<dyn ForceField> {
+    build(&model(line), props, 1, true).unwrap_or_else(|e| panic!("{line}: {e}"))
+}
+
+fn evaluate(ff: &dyn ForceField, p: &mut Particles, list: &mut PairList, dt: f64, update: bool) {
+    for i in 0..p.len() {
+        p.f[i] = Vec3::zeros();
+        p.torque[i] = Vec3::zeros();
+    }
+    ff.compute_pairs(p, list, &domain(), dt, update);
+}
+
+fn listed(ff: &dyn ForceField, p: &Particles) -> PairList {
+    let mut list = ff.new_pair_list();
+    list.rebuild(&[(0, 1)], p, &domain());
+    list
+}
+
+fn yeff(y: f64, nu: f64) -> f64 {
+    // two equal materials: Y* = Y / (2 (1 - nu²))
+    y / (2.0 * (1.0 - nu * nu))
+}
+
+/// Static Hertz overlap: `Fn = (4/3) Y* sqrt(R*) δ^{3/2}` (manual gran_model_hertz, Hertz
+/// theory). Tolerance 1e-14 relative: both sides are ~6 IEEE operations on the same inputs
+/// (the model forms `sqrt(R* δ) δ`, the reference `sqrt(R*) δ^1.5`), i.e. a few ulps.
+#[test]
+fn static_hertz_overlap() {
+    let props = materials(0.5, 0.5);
+    let ff = force_field("model hertz tangential history", &props);
+    let (r1, r2, delta) = (0.004, 0.0025, 1.0e-5);
+    let mut p = pair(r1, r2, delta, [Vec3::zeros(); 2], [Vec3::zeros(); 2]);
+    let mut list = listed(ff.as_ref(), &p);
+    evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, false);
+    let reff = r1 * r2 / (r1 + r2);
+    let delta_actual = r1 + r2 - p.x[1].x; // the overlap the positions really give
+    let expected = 4.0 / 3.0 * yeff(5.0e6, 0.45) * reff.sqrt() * delta_actual.powf(1.5);
+    let fx = -p.f[0].x; // particle 0 is pushed to -x
+    assert!(
+        ((fx - expected) / expected).abs() < 1e-14,
+        "{fx} vs {expected}"
+    );
+    assert_eq!(p.f[1].x, -p.f[0].x);
+    assert_eq!(p.f[0].y, 0.0);
+    assert_eq!(p.torque[0], Vec3::zeros());
+
+    // the same against a zplane wall: R* = R, and the wall is a material of type 1
+    let mut sim = Sim::new("model hertz", props, 1, 1e-6);
+    sim.wall("model hertz primitive type 1 zplane 0.0");
+    sim.add(
+        1,
+        [0.0, 0.0, 0.005 - 2.0e-5],
+        0.01,
+        2500.0,
+        [0.0; 3],
+        [0.0; 3],
+    );
+    sim.setup();
+    let d = 0.005 - sim.p.x[0].z;
+    let expected = 4.0 / 3.0 * yeff(5.0e6, 0.45) * 0.005f64.sqrt() * d.powf(1.5);
+    let fz = sim.p.f[0].z;
+    assert!(
+        ((fz - expected) / expected).abs() < 1e-14,
+        "{fz} vs {expected}"
+    );
+}
+
+/// Normal damping: `Fn = kn δ - γn v_n` with `kn = 4/3 Y* sqrt(R* δ)`,
+/// `γn = -2 sqrt(5/6) β sqrt(2 Y* sqrt(R* δ) m*)`, `β = ln e / sqrt(ln² e + π²)`
+/// (manual gran_model_hertz), computed here by hand from e. Tolerance 1e-13: the hand value
+/// uses `sqrt(5/6)` evaluated at run time and another grouping (a few ulps each term; the
+/// terms have the same sign, so no cancellation).
+#[test]
+fn normal_damping_from_restitution() {
+    let e: f64 = 0.5;
+    let props = materials(e, 0.5);
+    let ff = force_field("model hertz", &props);
+    let (r, delta, vapp) = (0.002, 2.0e-5, 0.3);
+    let mut p = pair(
+        r,
+        r,
+        delta,
+        [Vec3::new(vapp, 0.0, 0.0), Vec3::new(-vapp, 0.0, 0.0)],
+        [Vec3::zeros(); 2],
+    );
+    let mut list = listed(ff.as_ref(), &p);
+    evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, false);
+    let d = 2.0 * r - p.x[1].x;
+    let reff = r / 2.0;
+    let m = p.mass[0];
+    let meff = m / 2.0;
+    let y = yeff(5.0e6, 0.45);
+    let beta = e.ln() / (e.ln().powi(2) + PI * PI).sqrt();
+    let kn = 4.0 / 3.0 * y * (reff * d).sqrt();
+    let gamman = -2.0 * (5.0f64 / 6.0).sqrt() * beta * (2.0 * y * (reff * d).sqrt() * meff).sqrt();
+    let vn = -2.0 * vapp; // v_i - v_j along n = d/|d| = -x
+    let expected = kn * d - gamman * vn;
+    let fn_ = -p.f[0].x;
+    assert!(gamman > 0.0);
+    assert!(
+        ((fn_ - expected) / expected).abs() < 1e-13,
+        "{fn_} vs {expected}"
+    );
+}
+
+/// Coulomb limit of `tangential history`: when the shear spring exceeds `μ|Fn|`, the
+/// tangential force is exactly `μ|Fn|` and the stored displacement is rescaled to `-Ft/kt`
+/// (manual gran_tangential_history). Tolerance 1e-14 relative (a rescale by a ratio computed
+/// in two different groupings).
+#[test]
+fn coulomb_limit_rescales_the_spring() {
+    let mu = 0.3;
+    let props = materials(0.5, mu);
+    let ff = force_field("model hertz tangential history", &props);
+    let (r, delta, dt) = (0.002, 1.0e-5, 1.0e-4);
+    // a large sliding velocity along y: one step of shear already exceeds the limit
+    let mut p = pair(
+        r,
+        r,
+        delta,
+        [Vec3::new(0.0, 2.0, 0.0), Vec3::zeros()],
+        [Vec3::zeros(); 2],
+    );
+    let mut list = listed(ff.as_ref(), &p);
+    evaluate(ff.as_ref(), &mut p, &mut list, dt, true);
+    let fn_ = -p.f[0].x;
+    let ft = p.f[0].y;
+    assert!(ft < 0.0, "friction opposes the sliding");
+    assert!(
+        ((ft.abs() - mu * fn_) / (mu * fn_)).abs() < 1e-14,
+        "{ft} vs {}",
+        mu * fn_
+    );
+    let d = 2.0 * r - p.x[1].x;
+    let geff = 1.0 / (2.0 * 2.0 * (2.0 - 0.45) * (1.0 + 0.45) / 5.0e6);
+    let kt = 8.0 * geff * (r / 2.0 * d).sqrt();
+    let u = list.history(0);
+    assert!(
+        ((u[1] - (-ft / kt)) / u[1]).abs() < 1e-14,
+        "u = {u:?}, -Ft/kt = {}",
+        -ft / kt
+    );
+    // without the limit the spring would have been |v| dt = 2e-4 long
+    assert!(u[1] < 2.0e-4);
+    // torque on particle 0: -c_i n × Ft with n = -x, c_i = R - δ/2
+    let expected_tz = -(r - d / 2.0) * -ft;
+    assert!(((p.torque[0].z - expected_tz) / expected_tz).abs() < 1e-14);
+}
+
+/// Head-on collision of two equal spheres, integrated by the test's own velocity Verlet
+/// (half kick, drift, force, half kick) with dt = 1e-7: the measured coefficient of
+/// restitution is within 1% of the nominal e = 0.5 (LIGGGHTS's hertz damping law is
+/// calibrated to give e; the README quotes 0.69992 for e = 0.7).
+#[test]
+fn head_on_restitution_is_nominal() {
+    let props = materials(0.5, 0.5);
+    let mut sim = Sim::new("model hertz tangential history", props, 1, 1.0e-7);
+    sim.add(
+        1,
+        [-0.0021, 0.0, 0.0],
+        0.004,
+        2500.0,
+        [0.5, 0.0, 0.0],
+        [0.0; 3],
+    );
+    sim.add(
+        1,
+        [0.0021, 0.0, 0.0],
+        0.004,
+        2500.0,
+        [-0.5, 0.0, 0.0],
+        [0.0; 3],
+    );
+    sim.setup();
+    let before = sim.p.v[1].x - sim.p.v[0].x;
+    let (mut steps, mut touched) = (0, false);
+    loop {
+        sim.step();
+        steps += 1;
+        let gap = sim.p.x[1].x - sim.p.x[0].x - 0.004;
+        touched |= gap < 0.0;
+        assert!(steps < 2_000_000, "no rebound");
+        if touched && gap > 1e-5 {
+            break;
+        }
+    }
+    let after = sim.p.v[1].x - sim.p.v[0].x;
+    let cor = -after / before;
+    println!("head-on hertz e = 0.5: measured restitution {cor:.6} after {steps} steps");
+    assert!((cor - 0.5).abs() < 0.005, "measured restitution {cor}");
+    // momentum is conserved exactly up to rounding
+    let momentum = sim.p.mass[0] * sim.p.v[0].x + sim.p.mass[1] * sim.p.v[1].x;
+    assert!(momentum.abs() < 1e-18, "{momentum}");
+}
+
+/// The i/j role of a pair does not matter: swapping the owner gives exactly negated forces
+/// and the same torques (doc 8: IEEE-exact antisymmetry). This holds bit for bit for the
+/// normal, tangential, cdt and epsd2 formulas; LIGGGHTS's own sjkr/sjkr2 areas and the epsd
+/// rolling inertia are products whose factor order depends on which particle is i, so with
+/// unequal radii they agree only to rounding (checked to 1e-14 relative), with equal radii
+/// exactly.
+#[test]
+fn pair_evaluation_is_antisymmetric_bit_for_bit() {
+    let props = materials(0.6, 0.4);
+    let lines = [
+        ("model hertz tangential history rolling_friction cdt", true),
+        (
+            "model hertz tangential history rolling_friction epsd2",
+            true,
+        ),
+        ("model hooke tangential no_history", true),
+        ("model hertz/stiffness tangential history", true),
+        ("model hooke/stiffness tangential history", true),
+        ("model hooke/hysteresis tangential history", true),
+        (
+            "model hertz tangential history cohesion sjkr rolling_friction epsd2",
+            false,
+        ),
+        (
+            "model hooke tangential no_history cohesion sjkr2 rolling_friction epsd",
+            false,
+        ),
+    ];
+    for (line, exact) in lines {
+        for r2 in [0.0015, 0.002] {
+            let ff = force_field(line, &props);
+            let v = [Vec3::new(0.1, 0.3, -0.2), Vec3::new(-0.2, 0.05, 0.1)];
+            let w = [Vec3::new(3.0, -2.0, 1.0), Vec3::new(-1.0, 4.0, 2.0)];
+            let mut p = pair(0.002, r2, 3.0e-5, v, w);
+            p.x[1].y = 1.0e-4;
+            let mut a = p.clone();
+            let mut list_a = ff.new_pair_list();
+            list_a.rebuild(&[(0, 1)], &a, &domain());
+            let mut list_b = ff.new_pair_list();
+            list_b.rebuild(&[(1, 0)], &p, &domain());
+            for _ in 0..5 {
+                evaluate(ff.as_ref(), &mut a, &mut list_a, 1e-5, true);
+                evaluate(ff.as_ref(), &mut p, &mut list_b, 1e-5, true);
+                assert_eq!(a.f[0], -a.f[1], "{line}");
+                for i in 0..2 {
+                    if exact || r2 == 0.002 {
+                        assert_eq!(a.f[i], p.f[i], "{line} r2 {r2}");
+                        assert_eq!(a.torque[i], p.torque[i], "{line} r2 {r2}");
+                    } else {
+                        let rel = |x: Vec3, y: Vec3| (x - y).norm() / y.norm();
+                        assert!(rel(a.f[i], p.f[i]) < 1e-14, "{line}");
+                        assert!(rel(a.torque[i], p.torque[i]) < 1e-14, "{line}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// History sign convention at a rebuild: re-listing a sliding, rolling pair as (j, i) in the
+/// middle of a contact continues the exact same trajectory as keeping (i, j).
+#[test]
+fn swapped_roles_at_rebuild_keep_the_trajectory() {
+    let props = materials(0.6, 0.4);
+    let ff = force_field(
+        "model hertz tangential history rolling_friction epsd2",
+        &props,
+    );
+    let v = [Vec3::new(0.05, 0.3, 0.0), Vec3::zeros()];
+    let w = [Vec3::new(0.0, 0.0, 30.0), Vec3::zeros()];
+    let p0 = pair(0.002, 0.002, 4.0e-5, v, w);
+    let mut a = p0.clone();
+    let mut b = p0;
+    let mut la = listed(ff.as_ref(), &a);
+    let mut lb = listed(ff.as_ref(), &b);
+    for step in 0..40 {
+        if step == 20 {
+            la.rebuild(&[(0, 1)], &a, &domain());
+            lb.rebuild(&[(1, 0)], &b, &domain());
+            assert!(
+                la.history(0).iter().any(|&h| h != 0.0),
+                "the contact has history"
+            );
+        }
+        evaluate(ff.as_ref(), &mut a, &mut la, 1e-6, true);
+        evaluate(ff.as_ref(), &mut b, &mut lb, 1e-6, true);
+        assert_eq!(a.f, b.f, "step {step}");
+        assert_eq!(a.torque, b.torque, "step {step}");
+        for p in [&mut a, &mut b] {
+            for i in 0..2 {
+                let f = p.f[i];
+                let t = p.torque[i];
+                let m = p.mass[i];
+                p.v[i] += f * (1e-6 / m);
+                let v = p.v[i];
+                p.x[i] += v * 1e-6;
+                p.omega[i] += t * (1e-6 / (0.4 * m * 0.002 * 0.002));
+            }
+        }
+    }
+}
+
+/// Rolling friction cdt: a contact with a pure relative roll gets the torque
+/// `μr kn δ R*` opposing the relative rotation (manual gran_rolling_friction_cdt).
+/// Tolerance 1e-14 (same formula, different grouping).
+#[test]
+fn cdt_torque_magnitude() {
+    let props = materials(0.6, 0.4);
+    let ff = force_field("model hertz rolling_friction cdt", &props);
+    let r = 0.002;
+    let mut p = pair(
+        r,
+        r,
+        2.0e-5,
+        [Vec3::zeros(); 2],
+        [Vec3::new(0.0, 0.0, 5.0), Vec3::zeros()],
+    );
+    let mut list = listed(ff.as_ref(), &p);
+    evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, false);
+    let d = 2.0 * r - p.x[1].x;
+    let kn = 4.0 / 3.0 * yeff(5.0e6, 0.45) * (r / 2.0 * d).sqrt();
+    let expected = 0.05 * kn * d * (r / 2.0);
+    assert!(((-p.torque[0].z - expected) / expected).abs() < 1e-14);
+    assert_eq!(p.torque[1].z, -p.torque[0].z);
+}
+
+/// SJKR cohesion of two equal spheres: the attractive force is `k_c π a²` with the
+/// intersection-disc radius `a² = R² - (r/2)²` (manual gran_cohesion_sjkr, mathworld
+/// sphere-sphere intersection). Tolerance 1e-10 relative: the manual's product form
+/// cancels catastrophically for small overlaps (δ/R = 1e-3 loses ~3 digits).
+#[test]
+fn sjkr_cohesion_is_energy_density_times_disc_area() {
+    let props = materials(0.6, 0.4);
+    let dry = force_field("model hertz", &props);
+    let wet = force_field("model hertz cohesion sjkr", &props);
+    let r = 0.002;
+    let mut p = pair(r, r, 2.0e-6, [Vec3::zeros(); 2], [Vec3::zeros(); 2]);
+    let mut q = p.clone();
+    let mut l1 = listed(dry.as_ref(), &p);
+    let mut l2 = listed(wet.as_ref(), &q);
+    evaluate(dry.as_ref(), &mut p, &mut l1, 1e-6, false);
+    evaluate(wet.as_ref(), &mut q, &mut l2, 1e-6, false);
+    let dist = p.x[1].x;
+    let area = PI * (r * r - dist * dist / 4.0);
+    let cohesion = q.f[0].x - p.f[0].x; // attractive: pulls particle 0 towards +x
+    let expected = 3.0e5 * area;
+    assert!(
+        ((cohesion - expected) / expected).abs() < 1e-10,
+        "{cohesion} vs {expected}"
+    );
+}
+
+/// Simple constant-coefficient models: hooke/stiffness `Fn = k̂n δ - m* γ̂n v_n`
+/// (manual gran_model_hooke_stiffness) and hertz/stiffness
+/// `Fn = sqrt(R* δ) (k̂n δ - m* γ̂n v_n)`. Tolerance 1e-14.
+#[test]
+fn stiffness_models_use_the_given_constants() {
+    let props = materials(0.6, 0.4);
+    let r = 0.002;
+    let v = [Vec3::new(0.1, 0.0, 0.0), Vec3::zeros()];
+    for (line, hertzian) in [
+        ("model hooke/stiffness", false),
+        ("model hertz/stiffness", true),
+    ] {
+        let ff = force_field(line, &props);
+        let mut p = pair(r, r, 3.0e-5, v, [Vec3::zeros(); 2]);
+        let mut list = listed(ff.as_ref(), &p);
+        evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, false);
+        let d = 2.0 * r - p.x[1].x;
+        let meff = p.mass[0] / 2.0;
+        let scale = if hertzian { (r / 2.0 * d).sqrt() } else { 1.0 };
+        let expected = scale * (2.0e4 * d + meff * 50.0 * 0.1);
+        let fn_ = -p.f[0].x;
+        assert!(
+            ((fn_ - expected) / expected).abs() < 1e-14,
+            "{line}: {fn_} vs {expected}"
+        );
+    }
+}
+
+/// hooke/hysteresis (doc 2.4): virgin loading follows `kn δ`; unloading from `δmax` follows
+/// the stiffer branch `k2 (δ - δmax) + kn δmax` with `k2 = kn + (k2Max - kn) δmax/δlim`;
+/// `δmax` is kept in the history (raised even in the setup pass). Static contacts (v = 0),
+/// tolerance 1e-13 (hand evaluation in another grouping).
+#[test]
+fn hysteresis_loading_and_unloading() {
+    let props = materials(0.6, 0.4);
+    let ff = force_field("model hooke/hysteresis", &props);
+    let r = 0.002;
+    let mut p = pair(r, r, 4.0e-5, [Vec3::zeros(); 2], [Vec3::zeros(); 2]);
+    let mut list = listed(ff.as_ref(), &p);
+    evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, false);
+    let d_max = 2.0 * r - p.x[1].x;
+    assert_eq!(list.history(0), &[d_max]);
+    let meff = p.mass[0] / 2.0;
+    let y = yeff(5.0e6, 0.45);
+    let s = (r / 2.0f64).sqrt();
+    let kn = 16.0 / 15.0 * s * y * (15.0 * meff / (16.0 * s * y)).powf(0.2);
+    let loading = -p.f[0].x;
+    assert!(((loading - kn * d_max) / (kn * d_max)).abs() < 1e-13);
+    p.x[1].x += 2.0e-5; // unload to half the overlap
+    evaluate(ff.as_ref(), &mut p, &mut list, 1e-6, true);
+    let d = 2.0 * r - p.x[1].x;
+    let k2max = 3.0 * kn;
+    let d_lim = k2max / (k2max - kn) * 0.1 * 2.0 * (r / 2.0);
+    let k2 = kn + (k2max - kn) * d_max / d_lim;
+    let expected = k2 * (d - d_max) + kn * d_max;
+    let unloading = -p.f[0].x;
+    assert!(expected < kn * d);
+    assert!(
+        ((unloading - expected) / expected).abs() < 1e-12,
+        "{unloading} vs {expected}"
+    );
+    assert_eq!(list.history(0), &[d_max]);
+}
+
+/// Missing properties are reported with the model that needs them and the line to add.
+#[test]
+fn missing_properties_are_named() {
+    let props = properties(&[
+        ("youngsModulus", per_type(&[5.0e6])),
+        ("poissonsRatio", per_type(&[0.45])),
+        ("coefficientRestitution", per_pair(1, &[0.5])),
+    ]);
+    let err = build(&model("model hertz tangential history"), &props, 1, true)
+        .err()
+        .unwrap();
+    assert!(
+        err.contains("tangential history needs the global property coefficientFriction"),
+        "{err}"
+    );
+    assert!(
+        err.contains("fix ID all property/global coefficientFriction peratomtypepair 1 1.0"),
+        "{err}"
+    );
+    let err = build(&model("model hooke"), &props, 1, true).err().unwrap();
+    assert!(
+        err.contains("model hooke needs the global property characteristicVelocity"),
+        "{err}"
+    );
+    let err = build(&model("model hertz rolling_friction epsd"), &props, 1, true)
+        .err()
+        .unwrap();
+    assert!(err.contains("coefficientRollingFriction"), "{err}");
+    let ok = build(&model("model hertz"), &props, 1, true).unwrap();
+    assert_eq!(ok.history_len(), 0);
+    assert_eq!(ok.contact_range_factor(), 1.0);
+    let y11 = ok.effective_youngs_modulus(1, 1).unwrap();
+    assert!((y11 / yeff(5.0e6, 0.45) - 1.0).abs() < 1e-15);
+    assert_eq!(ok.effective_youngs_modulus(2, 1), None);
+    assert_eq!(ok.stress_strain_exponent(), 1.5);
+}

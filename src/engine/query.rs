@@ -1,0 +1,248 @@
+//! What formulas (variables, thermo) ask of the engine: per-particle values, group functions,
+//! compute and fix outputs.
+
+use super::particles::Vec3;
+use super::Simulation;
+
+/// Per-particle quantities a formula may name (variable.html "atom value/vector").
+const ATOM_VECTORS: &[&str] = &[
+    "id", "mass", "type", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz", "omegax", "omegay",
+    "omegaz", "tqx", "tqy", "tqz", "r", "radius", "density",
+];
+
+impl Simulation {
+    /// Particle i's value of an atom vector (`x`, `vz`, `mass`, `r`, ...).
+    pub fn atom_vector(&self, name: &str, i: usize) -> Result<f64, String> {
+        let p = &self.particles;
+        if i >= p.len() {
+            return Err(format!("particle index {i} out of range"));
+        }
+        let v = |w: &Vec3, d: usize| w[d];
+        Ok(match name {
+            "id" => p.id[i] as f64,
+            "mass" => p.mass[i],
+            "type" => p.kind[i] as f64,
+            "x" => v(&p.x[i], 0),
+            "y" => v(&p.x[i], 1),
+            "z" => v(&p.x[i], 2),
+            "vx" => v(&p.v[i], 0),
+            "vy" => v(&p.v[i], 1),
+            "vz" => v(&p.v[i], 2),
+            "fx" => v(&p.f[i], 0),
+            "fy" => v(&p.f[i], 1),
+            "fz" => v(&p.f[i], 2),
+            "omegax" => v(&p.omega[i], 0),
+            "omegay" => v(&p.omega[i], 1),
+            "omegaz" => v(&p.omega[i], 2),
+            "tqx" => v(&p.torque[i], 0),
+            "tqy" => v(&p.torque[i], 1),
+            "tqz" => v(&p.torque[i], 2),
+            "r" | "radius" => p.radius[i],
+            "density" => p.density[i],
+            _ => {
+                return Err(format!(
+                    "unknown atom value '{name}'{}",
+                    crate::deck::suggest::did_you_mean(name, ATOM_VECTORS.iter().copied())
+                ))
+            }
+        })
+    }
+
+    /// The atom value of the particle with ID `id` (`x[3]`).
+    pub fn atom_value(&self, name: &str, id: i64) -> Result<f64, String> {
+        let i = self
+            .particles
+            .index_of(id)
+            .ok_or_else(|| format!("{name}[{id}]: there is no particle with ID {id}"))?;
+        self.atom_vector(name, i)
+    }
+
+    /// Position of particle i unwrapped across periodic boundaries.
+    fn unwrapped(&self, i: usize) -> Vec3 {
+        let p = &self.particles;
+        match &self.domain {
+            Some(d) => {
+                let l = d.lengths();
+                let img = p.image[i];
+                p.x[i]
+                    + Vec3::new(
+                        img[0] as f64 * l.x,
+                        img[1] as f64 * l.y,
+                        img[2] as f64 * l.z,
+                    )
+            }
+            None => p.x[i],
+        }
+    }
+
+    /// A group function (`count(all)`, `mass(g)`, `xcm(g,x)`, `vcm(g,z)`, `fcm(g,y)`,
+    /// `bound(g,zmax)`, `ke(g)`, `gyration(g)`), optionally restricted to a region given as
+    /// the last argument (variable.html "group functions").
+    pub fn group_function(&self, name: &str, args: &[&str]) -> Result<f64, String> {
+        let group = *args
+            .first()
+            .ok_or_else(|| format!("{name}() needs a group"))?;
+        let bit = self
+            .groups
+            .bit(group)
+            .ok_or_else(|| format!("{name}({group}): group '{group}' does not exist"))?;
+        let takes_dim = matches!(
+            name,
+            "xcm" | "vcm" | "fcm" | "bound" | "angmom" | "torque" | "omega" | "inertia"
+        );
+        let region_at = if takes_dim { 2 } else { 1 };
+        let region = match args.get(region_at) {
+            Some(id) => Some(
+                self.regions
+                    .get(*id)
+                    .ok_or_else(|| format!("{name}(): region '{id}' does not exist"))?,
+            ),
+            None => None,
+        };
+        if args.len() > region_at + 1 {
+            return Err(format!(
+                "{name}() takes at most {} arguments",
+                region_at + 1
+            ));
+        }
+        let p = &self.particles;
+        let members: Vec<usize> = (0..p.len())
+            .filter(|&i| p.mask[i] & bit != 0)
+            .filter(|&i| region.is_none_or(|r| r.contains(&p.x[i])))
+            .collect();
+        let dim = |arg: Option<&&str>| -> Result<usize, String> {
+            match arg.copied() {
+                Some("x") => Ok(0),
+                Some("y") => Ok(1),
+                Some("z") => Ok(2),
+                other => Err(format!("{name}(): expected x, y or z, found {other:?}")),
+            }
+        };
+        let mass: f64 = members.iter().map(|&i| p.mass[i]).sum();
+        let weighted = |f: &dyn Fn(usize) -> f64| -> f64 {
+            if mass > 0.0 {
+                members.iter().map(|&i| p.mass[i] * f(i)).sum::<f64>() / mass
+            } else {
+                0.0
+            }
+        };
+        match name {
+            "count" => Ok(members.len() as f64),
+            "mass" => Ok(mass),
+            "xcm" => {
+                let d = dim(args.get(1))?;
+                Ok(weighted(&|i| self.unwrapped(i)[d]))
+            }
+            "vcm" => {
+                let d = dim(args.get(1))?;
+                Ok(weighted(&|i| p.v[i][d]))
+            }
+            "fcm" => {
+                let d = dim(args.get(1))?;
+                Ok(members.iter().map(|&i| p.f[i][d]).sum())
+            }
+            "bound" => {
+                let which = args.get(1).copied().unwrap_or("");
+                let (d, max) = match which {
+                    "xmin" => (0, false),
+                    "xmax" => (0, true),
+                    "ymin" => (1, false),
+                    "ymax" => (1, true),
+                    "zmin" => (2, false),
+                    "zmax" => (2, true),
+                    _ => {
+                        return Err(format!(
+                            "bound(): expected xmin, xmax, ..., zmax, found '{which}'"
+                        ))
+                    }
+                };
+                let values = members.iter().map(|&i| p.x[i][d]);
+                Ok(if max {
+                    values.fold(-f64::MAX, f64::max)
+                } else {
+                    values.fold(f64::MAX, f64::min)
+                })
+            }
+            "ke" => {
+                let sum: f64 = members
+                    .iter()
+                    .map(|&i| p.mass[i] * p.v[i].norm_squared())
+                    .sum();
+                Ok(0.5 * sum)
+            }
+            "gyration" => {
+                if mass == 0.0 {
+                    return Ok(0.0);
+                }
+                let cm = Vec3::new(
+                    weighted(&|i| self.unwrapped(i).x),
+                    weighted(&|i| self.unwrapped(i).y),
+                    weighted(&|i| self.unwrapped(i).z),
+                );
+                Ok(weighted(&|i| (self.unwrapped(i) - cm).norm_squared()).sqrt())
+            }
+            _ => Err(format!("not supported yet: group function {name}()")),
+        }
+    }
+
+    /// `c_ID` (index None) or `c_ID[i]`.
+    pub fn compute_value(&self, id: &str, index: Option<usize>) -> Result<f64, String> {
+        let compute = self.computes.get(id).ok_or_else(|| {
+            format!(
+                "compute ID '{id}' does not exist{}",
+                crate::deck::suggest::did_you_mean(id, self.computes.keys().map(String::as_str))
+            )
+        })?;
+        let value = match index {
+            None => compute.scalar(&self.particles),
+            Some(i) => compute.vector(&self.particles, i),
+        };
+        value.ok_or_else(|| match index {
+            None => format!("compute {id} ({}) has no global scalar", compute.style()),
+            Some(i) => format!(
+                "compute {id} ({}) has no global vector element {i}",
+                compute.style()
+            ),
+        })
+    }
+
+    /// `f_ID` (index None) or `f_ID[i]`.
+    pub fn fix_value(&self, id: &str, index: Option<usize>) -> Result<f64, String> {
+        let fix = self.fixes.iter().find(|f| f.id() == id).ok_or_else(|| {
+            format!(
+                "fix ID '{id}' does not exist{}",
+                crate::deck::suggest::did_you_mean(id, self.fixes.iter().map(|f| f.id()))
+            )
+        })?;
+        let value = match index {
+            None => fix.scalar(&self.particles),
+            Some(i) => fix.vector(&self.particles, i),
+        };
+        value.ok_or_else(|| match index {
+            None => format!("fix {id} ({}) has no global scalar", fix.style()),
+            Some(i) => format!(
+                "fix {id} ({}) has no global vector element {i}",
+                fix.style()
+            ),
+        })
+    }
+
+    /// `f_NAME[k]` for particle i: component k (0-based, as LIGGGHTS indexes its per-particle
+    /// properties: `f_Temp[0]`, `f_directionalHeatFlux[2]`) of the per-particle property NAME.
+    pub fn fix_per_atom(&self, id: &str, index: Option<usize>, i: usize) -> Result<f64, String> {
+        let column = self.particles.properties.get(id).ok_or_else(|| {
+            format!(
+                "f_{id}: no per-particle property '{id}' exists{}",
+                crate::deck::suggest::did_you_mean(id, self.particles.properties.names())
+            )
+        })?;
+        let k = index.unwrap_or(0);
+        if k >= column.width {
+            return Err(format!(
+                "f_{id}[{k}]: the property has {} component(s), indexed from 0",
+                column.width
+            ));
+        }
+        Ok(column.values[i * column.width + k])
+    }
+}

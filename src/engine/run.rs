@@ -1,0 +1,393 @@
+//! The run loop (LIGGGHTS `run` with the Verlet integrator, docs/dev/liggghts-behaviour.md
+//! section 7): set-up, then per step
+//! 1. step += 1, fixes' initial_integrate (half kick + drift);
+//! 2. neighbour check; on rebuild: periodic wrap, lost particles, shrink-wrap, new pair list;
+//! 3. forces cleared, pair forces, fixes' post_force (gravity, walls) in definition order;
+//! 4. fixes' final_integrate (half kick), end_of_step;
+//! 5. output when due.
+//!
+//! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats.
+
+use super::domain::Boundary;
+use super::fix::{Stages, StepContext};
+use super::neighbor::{cutoff_fits, find_pairs, Check};
+use super::Simulation;
+use crate::contact::{self, ForceField, ModelSpec, PairList};
+use crate::deck::diagnostic::Diagnostic;
+use std::time::{Duration, Instant};
+
+/// `pair_style gran ...`: the model line, and once a run has set it up, its force field and
+/// pair list.
+pub struct PairStyle {
+    /// The parsed model.
+    pub spec: ModelSpec,
+    /// Built at run set-up from the current material properties.
+    pub field: Option<Box<dyn ForceField>>,
+    /// The contact list with its histories (kept between runs).
+    pub list: Option<PairList>,
+    /// Whether `pair_coeff * *` was given (LIGGGHTS requires it).
+    pub coefficients_set: bool,
+}
+
+/// What the run loop reports to whoever prints.
+pub trait RunOutput {
+    /// Whether anything is written at this step (thermo or a dump).
+    fn due(&self, sim: &Simulation, last: bool) -> bool;
+    /// Writes the outputs due at the current step (`first`: the run's set-up output).
+    fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), String>;
+    /// Reports a warning.
+    fn warn(&mut self, warning: Diagnostic);
+}
+
+/// What LIGGGHTS lost particles do (`thermo_modify lost`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LostPolicy {
+    /// Stop the run with an error naming the particle (the default).
+    Error,
+    /// Remove them with a warning.
+    Warn,
+    /// Remove them silently.
+    Ignore,
+}
+
+/// `run N` options.
+#[derive(Clone, Copy, Debug)]
+pub struct RunOptions {
+    /// Number of steps.
+    pub steps: u64,
+    /// `pre yes|no`: redo the set-up (forces from the current velocities, output) first.
+    pub pre: bool,
+}
+
+/// Wall-clock time of the parts of a run, for the summary.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Timings {
+    /// Whole loop.
+    pub total: Duration,
+    /// Pair forces.
+    pub pair: Duration,
+    /// Neighbour lists.
+    pub neigh: Duration,
+    /// Output.
+    pub output: Duration,
+}
+
+/// What a run reports at its end.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RunSummary {
+    /// Steps done.
+    pub steps: u64,
+    /// Timings.
+    pub timings: Timings,
+    /// Neighbour-list builds during the run.
+    pub builds: u64,
+    /// Dangerous builds.
+    pub dangerous: u64,
+    /// Entries in the pair list at the end.
+    pub neighbors: usize,
+}
+
+impl Simulation {
+    /// Runs `options.steps` steps, reporting output through `out`.
+    pub fn run(
+        &mut self,
+        options: RunOptions,
+        out: &mut dyn RunOutput,
+    ) -> Result<RunSummary, Diagnostic> {
+        let started = Instant::now();
+        let mut timings = Timings::default();
+        self.run_first_step = self.step;
+        self.run_last_step = self.step + options.steps as i64;
+        self.in_run = true;
+        let result = self.run_inner(options, out, &mut timings);
+        self.in_run = false;
+        timings.total = started.elapsed();
+        result?;
+        Ok(RunSummary {
+            steps: options.steps,
+            timings,
+            builds: self.neighbor_state.builds,
+            dangerous: self.neighbor_state.dangerous,
+            neighbors: self
+                .pair
+                .as_ref()
+                .and_then(|p| p.list.as_ref())
+                .map_or(0, PairList::len),
+        })
+    }
+
+    fn run_inner(
+        &mut self,
+        options: RunOptions,
+        out: &mut dyn RunOutput,
+        timings: &mut Timings,
+    ) -> Result<(), Diagnostic> {
+        if self.domain.is_none() {
+            return Err(Diagnostic::error("run needs a box").hint("create it with create_box"));
+        }
+        if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
+        {
+            self.setup(out, timings)?;
+        }
+        self.neighbor_state.builds = 0;
+        self.neighbor_state.dangerous = 0;
+        for k in 0..options.steps {
+            self.step += 1;
+            self.stage(Stages::INITIAL_INTEGRATE, false, out);
+            let t = Instant::now();
+            match self.neighbor_state.check(&self.neighbor, &self.particles) {
+                Check::Keep => {}
+                Check::Rebuild => self.reneighbor(out)?,
+                Check::NotFinite(i) => {
+                    let p = &self.particles;
+                    return Err(Diagnostic::error(format!(
+                        "particle {} has a non-finite position ({}, {}, {}) at step {}",
+                        p.id[i], p.x[i].x, p.x[i].y, p.x[i].z, self.step
+                    ))
+                    .hint("the timestep is probably too large for the contact stiffness; check it with fix check/timestep/gran"));
+                }
+            }
+            timings.neigh += t.elapsed();
+            self.forces(false, timings);
+            self.stage(Stages::POST_FORCE, false, out);
+            self.stage(Stages::FINAL_INTEGRATE, false, out);
+            self.stage(Stages::END_OF_STEP, false, out);
+            let last = k + 1 == options.steps;
+            if out.due(self, last) {
+                let t = Instant::now();
+                out.write(self, false, last).map_err(Diagnostic::error)?;
+                timings.output += t.elapsed();
+            }
+        }
+        Ok(())
+    }
+
+    fn pair_field_missing(&self) -> bool {
+        self.pair.as_ref().is_some_and(|p| p.field.is_none())
+    }
+
+    /// What `--check` does for `run`: everything the set-up would check (the box, the pair
+    /// model and its material properties, every fix's initialisation), without stepping.
+    pub fn check_run(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+        if self.domain.is_none() {
+            return Err(Diagnostic::error("run needs a box").hint("create it with create_box"));
+        }
+        self.prepare(out)
+    }
+
+    /// Run set-up: [`Self::prepare`], neighbour build, forces with the current velocities
+    /// and no history update, set-up output.
+    fn setup(&mut self, out: &mut dyn RunOutput, timings: &mut Timings) -> Result<(), Diagnostic> {
+        self.prepare(out)?;
+        let t = Instant::now();
+        self.reneighbor(out)?;
+        timings.neigh += t.elapsed();
+        self.forces(true, timings);
+        self.stage(Stages::NONE, true, out);
+        let t = Instant::now();
+        out.write(self, true, false).map_err(Diagnostic::error)?;
+        timings.output += t.elapsed();
+        Ok(())
+    }
+
+    /// Builds the force fields from the current material properties and initialises the
+    /// fixes.
+    fn prepare(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+        let si = self.units == super::Units::Si;
+        if let Some(pair) = self.pair.as_mut() {
+            if !pair.coefficients_set {
+                return Err(Diagnostic::error(
+                    "pair_style gran needs 'pair_coeff * *' before a run",
+                ));
+            }
+            let field = contact::build(&pair.spec, &self.global_properties, self.ntypes, si)
+                .map_err(|m| Diagnostic::error(format!("pair_style gran: {m}")))?;
+            if pair
+                .list
+                .as_ref()
+                .is_none_or(|l| l.slots() != field.history_slots())
+            {
+                pair.list = Some(field.new_pair_list());
+            }
+            pair.field = Some(field);
+        }
+        let cut = self.cut_neigh_max();
+        let mut warnings = Vec::new();
+        let mut failure = None;
+        {
+            let domain = self.domain.as_ref().expect("checked by run");
+            for fix in &mut self.fixes {
+                let mut ctx = StepContext {
+                    particles: &mut self.particles,
+                    domain,
+                    properties: &self.global_properties,
+                    ntypes: self.ntypes,
+                    dt: self.dt,
+                    step: self.step,
+                    setup: true,
+                    units_si: si,
+                    cut_neigh_max: cut,
+                    warnings: &mut warnings,
+                };
+                if let Err(m) = fix.init(&mut ctx) {
+                    failure = Some(Diagnostic::error(format!(
+                        "fix {} ({}): {m}",
+                        fix.id(),
+                        fix.style()
+                    )));
+                    break;
+                }
+            }
+        }
+        for w in warnings.drain(..) {
+            out.warn(w);
+        }
+        match failure {
+            Some(f) => Err(f),
+            None => Ok(()),
+        }
+    }
+
+    /// The largest distance at which pairs are listed: `max(R_i + R_j) * range + skin`.
+    pub fn cut_neigh_max(&self) -> f64 {
+        let max_r = self.particles.radius.iter().copied().fold(0.0, f64::max);
+        let range = self
+            .pair
+            .as_ref()
+            .and_then(|p| p.field.as_ref())
+            .map_or(1.0, |f| f.contact_range_factor());
+        2.0 * max_r * range + self.neighbor.skin
+    }
+
+    /// Rebuilds the neighbour list: wraps periodic positions, removes (or reports) particles
+    /// that left the box, shrink-wraps, and installs the new pair list.
+    fn reneighbor(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+        let domain = self.domain.as_mut().expect("checked by run");
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            domain.wrap(&mut p.x[i], &mut p.image[i]);
+        }
+        let lost: Vec<usize> = (0..p.len())
+            .filter(|&i| !domain.contains_fixed(&p.x[i]))
+            .collect();
+        if !lost.is_empty() {
+            let i = lost[0];
+            let message = format!(
+                "{} particle(s) left the box through a fixed boundary at step {}; the first is \
+                 particle {} at ({}, {}, {})",
+                lost.len(),
+                self.step,
+                p.id[i],
+                p.x[i].x,
+                p.x[i].y,
+                p.x[i].z
+            );
+            match self.lost_policy {
+                LostPolicy::Error => {
+                    return Err(Diagnostic::error(message)
+                        .hint("enlarge the box, add walls, or set 'thermo_modify lost ignore'"))
+                }
+                LostPolicy::Warn => out.warn(Diagnostic::warning(message)),
+                LostPolicy::Ignore => {}
+            }
+            let keep: Vec<bool> = (0..p.len()).map(|i| !lost.contains(&i)).collect();
+            self.remove_particles(&keep);
+        }
+        let domain = self.domain.as_mut().expect("checked by run");
+        let has_shrink = domain
+            .boundary
+            .iter()
+            .flatten()
+            .any(|b| matches!(b, Boundary::Shrink | Boundary::ShrinkMin));
+        if has_shrink {
+            domain.shrink_wrap(&self.particles.x);
+        }
+        let cut = self.cut_neigh_max();
+        let domain = self.domain.as_ref().expect("checked by run");
+        if let Some(pair) = self.pair.as_mut() {
+            let range = pair
+                .field
+                .as_ref()
+                .map_or(1.0, |f| f.contact_range_factor());
+            cutoff_fits(domain, cut).map_err(Diagnostic::error)?;
+            let pairs = find_pairs(&self.particles, domain, &self.neighbor, range);
+            if let Some(list) = pair.list.as_mut() {
+                list.rebuild(&pairs, &self.particles, domain);
+            }
+        }
+        self.neighbor_state.built(&self.particles);
+        Ok(())
+    }
+
+    /// Clears forces and torques and adds the pair forces.
+    fn forces(&mut self, setup: bool, timings: &mut Timings) {
+        for f in &mut self.particles.f {
+            *f = super::particles::Vec3::zeros();
+        }
+        for t in &mut self.particles.torque {
+            *t = super::particles::Vec3::zeros();
+        }
+        let t = Instant::now();
+        let domain = self.domain.as_ref().expect("checked by run");
+        if let Some(PairStyle {
+            field: Some(field),
+            list: Some(list),
+            ..
+        }) = self.pair.as_mut()
+        {
+            field.compute_pairs(&mut self.particles, list, domain, self.dt, !setup);
+        }
+        timings.pair += t.elapsed();
+    }
+
+    /// Calls every fix that acts in `stage`, in definition order; in set-up, every fix's
+    /// `setup` instead.
+    fn stage(&mut self, stage: Stages, setup: bool, out: &mut dyn RunOutput) {
+        let cut = self.cut_neigh_max();
+        let domain = self.domain.as_ref().expect("checked by run");
+        let mut warnings = Vec::new();
+        for fix in &mut self.fixes {
+            if !setup && !fix.stages().contains(stage) {
+                continue;
+            }
+            let mut ctx = StepContext {
+                particles: &mut self.particles,
+                domain,
+                properties: &self.global_properties,
+                ntypes: self.ntypes,
+                dt: self.dt,
+                step: self.step,
+                setup,
+                units_si: self.units == super::Units::Si,
+                cut_neigh_max: cut,
+                warnings: &mut warnings,
+            };
+            if setup {
+                fix.setup(&mut ctx);
+                continue;
+            }
+            if stage == Stages::INITIAL_INTEGRATE {
+                fix.initial_integrate(&mut ctx);
+            } else if stage == Stages::POST_FORCE {
+                fix.post_force(&mut ctx);
+            } else if stage == Stages::FINAL_INTEGRATE {
+                fix.final_integrate(&mut ctx);
+            } else {
+                fix.end_of_step(&mut ctx);
+            }
+        }
+        for w in warnings {
+            out.warn(w);
+        }
+    }
+
+    /// Removes particles (keep[i] false), keeping fixes' per-particle state aligned; the pair
+    /// list must be rebuilt afterwards.
+    pub fn remove_particles(&mut self, keep: &[bool]) {
+        let order: Vec<usize> = (0..keep.len()).filter(|&i| keep[i]).collect();
+        self.particles.reorder(&order);
+        for fix in &mut self.fixes {
+            fix.reorder(&order);
+        }
+    }
+}

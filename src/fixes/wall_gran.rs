@@ -1,0 +1,95 @@
+//! `fix ID group wall/gran MODEL... primitive type T STYLE ARGS [shear DIM VEL]`
+//! (fix_wall_gran.html): a primitive wall (plane or cylinder) the particles collide with,
+//! using its own contact model and the material of atom type T. The contact law is the
+//! monomorphised kernel of [`crate::contact`]; the wall keeps one contact history per
+//! particle.
+
+use super::FixHeader;
+use crate::contact::wall::{ContactArea, WallGranSpec, WallHistory};
+use crate::contact::{self, ForceField};
+use crate::deck::args::Args;
+use crate::deck::diagnostic::DeckResult;
+use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::Simulation;
+
+/// The expected form.
+pub const USAGE: &str = "fix ID group wall/gran model M [tangential T] [rolling_friction R] [cohesion C] primitive type T xplane|yplane|zplane POS | xcylinder|ycylinder|zcylinder R C1 C2 [shear x|y|z V] [model keywords]";
+
+/// A granular primitive wall.
+pub struct WallGran {
+    id: String,
+    group_bit: u32,
+    spec: WallGranSpec,
+    /// Built at each run's set-up from the current material properties.
+    field: Option<Box<dyn ForceField>>,
+    history: WallHistory,
+}
+
+/// Parses the fix.
+pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix>> {
+    if sim.ntypes == 0 {
+        return Err(a
+            .command
+            .error("fix wall/gran needs the box (its wall type refers to the atom types)")
+            .hint("create the box first with create_box"));
+    }
+    let spec = WallGranSpec::parse(a, sim.ntypes)?;
+    if spec.temperature.is_some() || spec.contact_area != ContactArea::Overlap {
+        return Err(a.command.error(
+            "not supported yet: fix wall/gran temperature and contact_area (heat conduction)",
+        ));
+    }
+    Ok(Box::new(WallGran {
+        id: h.id.clone(),
+        group_bit: h.group_bit,
+        spec,
+        field: None,
+        history: WallHistory::new(0, sim.particles.len()),
+    }))
+}
+
+impl Fix for WallGran {
+    fn id(&self) -> &str {
+        &self.id
+    }
+
+    fn style(&self) -> &'static str {
+        "wall/gran"
+    }
+
+    fn stages(&self) -> Stages {
+        Stages::POST_FORCE
+    }
+
+    fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
+        let field = contact::build(&self.spec.model, ctx.properties, ctx.ntypes, ctx.units_si)?;
+        // grow() and reorder() keep the history aligned with the particles; only a change
+        // of layout (a first run) needs a fresh one.
+        if self.history.width() != field.history_len() {
+            self.history = field.new_wall_history(ctx.particles.len());
+        }
+        self.field = Some(field);
+        Ok(())
+    }
+
+    fn post_force(&mut self, ctx: &mut StepContext) {
+        let Some(field) = &self.field else { return };
+        self.spec.wall.cutneighmax = ctx.cut_neigh_max;
+        field.compute_wall(
+            ctx.particles,
+            &self.spec.wall,
+            &mut self.history,
+            self.group_bit,
+            ctx.dt,
+            !ctx.setup,
+        );
+    }
+
+    fn reorder(&mut self, order: &[usize]) {
+        self.history.reorder(order);
+    }
+
+    fn grow(&mut self, n: usize) {
+        self.history.resize(n);
+    }
+}
