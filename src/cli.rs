@@ -153,13 +153,21 @@ pub fn main(args: Vec<OsString>) -> i32 {
         }
     };
     if mode == Mode::Check {
-        let verdict = format!(
+        let plural = |n: usize| if n == 1 { "" } else { "s" };
+        let mut verdict = format!(
             "check: {} error{}, {} warning{}",
             session.error_count,
-            if session.error_count == 1 { "" } else { "s" },
+            plural(session.error_count),
             session.warning_count,
-            if session.warning_count == 1 { "" } else { "s" }
+            plural(session.warning_count)
         );
+        if session.consequential_count > 0 {
+            verdict.push_str(&format!(
+                " ({} further error{} caused by these not shown)",
+                session.consequential_count,
+                plural(session.consequential_count)
+            ));
+        }
         eprintln!("{verdict}");
     }
     match outcome {

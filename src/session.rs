@@ -47,6 +47,50 @@ struct Frame {
     next: usize,
 }
 
+/// What failed commands would have defined, so that `--check` can leave out the errors that
+/// follow from them (a missing group after a failed `group` line, ...).
+#[derive(Default)]
+struct Unresolved {
+    /// IDs of fixes, computes, groups, regions, dumps and variables whose definition failed.
+    ids: Vec<String>,
+    /// The box (atom_style, create_box, read_data or read_restart failed).
+    domain: bool,
+    /// The pair style.
+    pair: bool,
+    /// Some fix failed: per-particle properties it would have created are missing.
+    fix: bool,
+    /// Errors already shown (place and message): a loop repeats them.
+    shown: std::collections::HashSet<(Option<Loc>, String)>,
+}
+
+impl Unresolved {
+    /// Records what the failed command `words` would have defined.
+    fn record(&mut self, words: &[Word]) {
+        let id = words.get(1).map(|w| w.text.clone());
+        match words[0].text.as_str() {
+            "fix" | "compute" | "group" | "region" | "dump" | "variable" => {
+                self.fix |= words[0].text == "fix";
+                self.ids.extend(id);
+            }
+            "atom_style" | "create_box" | "read_data" | "read_restart" => self.domain = true,
+            "pair_style" => self.pair = true,
+            _ => {}
+        }
+    }
+
+    /// Whether an error follows from an earlier failure, or repeats one already shown.
+    fn explains(&mut self, d: &Diagnostic) -> bool {
+        let m = &d.message;
+        if !self.shown.insert((d.loc, m.clone())) {
+            return true;
+        }
+        self.ids.iter().any(|id| m.contains(&format!("'{id}'")))
+            || (self.domain && (m.contains("needs the box") || m.contains("needs an atom style")))
+            || (self.pair && m.contains("needs a pair style"))
+            || (self.fix && m.contains("no per-particle property"))
+    }
+}
+
 /// A label that `jump` is scanning for, and the jump that asked for it.
 struct LabelSearch {
     label: String,
@@ -74,6 +118,10 @@ pub struct Session {
     pub warning_count: usize,
     /// Commands a `--check` pass may execute before it calls a loop unbounded.
     pub check_command_limit: u64,
+    /// Errors `--check` did not show because an earlier reported error caused them (or
+    /// because a loop repeated them).
+    pub consequential_count: usize,
+    unresolved: Unresolved,
     commands: Registry<CommandFn>,
     stack: Vec<Frame>,
     skip_next_jump: bool,
@@ -95,6 +143,8 @@ impl Session {
             error_count: 0,
             warning_count: 0,
             check_command_limit: CHECK_COMMAND_LIMIT,
+            consequential_count: 0,
+            unresolved: Unresolved::default(),
             commands: commands::registry(),
             stack: Vec::new(),
             skip_next_jump: false,
@@ -163,8 +213,14 @@ impl Session {
         }
     }
 
-    /// Reports a diagnostic on standard error and in the log and counts it.
+    /// Reports a diagnostic on standard error and in the log and counts it. In `--check`,
+    /// an error caused by an earlier failed definition is counted but not shown.
     pub fn report(&mut self, d: Diagnostic) {
+        if self.mode == Mode::Check && d.severity == Severity::Error && self.unresolved.explains(&d)
+        {
+            self.consequential_count += 1;
+            return;
+        }
         match d.severity {
             Severity::Error => self.error_count += 1,
             Severity::Warning => self.warning_count += 1,
@@ -267,13 +323,26 @@ impl Session {
 
     fn dispatch(&mut self, words: &[Word]) -> DeckResult<()> {
         let name = &words[0];
-        let entry = self.commands.lookup(name)?;
+        let entry = match self.commands.lookup(name) {
+            Ok(entry) => entry,
+            Err(d) => {
+                if self.mode == Mode::Check {
+                    self.unresolved.record(words);
+                }
+                return Err(d);
+            }
+        };
         let (run, usage) = (entry.make, entry.usage);
         let args = Args {
             command: name,
             words: &words[1..],
         };
-        run(self, args).map_err(|d| d.or_at(name.loc, name.width).or_expected(usage))
+        run(self, args).map_err(|d| {
+            if self.mode == Mode::Check {
+                self.unresolved.record(words);
+            }
+            d.or_at(name.loc, name.width).or_expected(usage)
+        })
     }
 
     /// Executes one quoted command (from `if`), echoed as LIGGGHTS echoes it.

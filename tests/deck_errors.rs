@@ -207,3 +207,90 @@ fn help_lists_every_registered_command() {
         concat!("wetdem ", env!("CARGO_PKG_VERSION"))
     );
 }
+
+/// A deck with a box and two particles, for errors that need them.
+const BOX: &str = "atom_style granular
+region reg block 0 1 0 1 0 1 units box
+create_box 1 reg
+create_atoms 1 single 0.5 0.5 0.5 units box
+";
+
+#[test]
+fn a_negative_diameter_is_refused_at_its_value() {
+    let run = deck(&format!("{BOX}set atom 1 diameter -0.01\n"), &[]);
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr
+            .starts_with("in.deck:5:21: error: diameter must be positive, found -0.01\n"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn a_duplicate_id_is_an_error_naming_it() {
+    let run = deck(
+        &format!("{BOX}compute e all erotate/sphere\ncompute e all ke\n"),
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert!(run
+        .stderr
+        .starts_with("in.deck:6:9: error: compute ID 'e' is already defined\n"));
+    let run = deck(
+        &format!("{BOX}fix g all gravity 9.81 vector 0 0 -1\nfix g all nve/sphere\n"),
+        &[],
+    );
+    assert!(run.stderr.starts_with(
+        "in.deck:6:5: error: fix ID 'g' is already used by a fix of style gravity; it cannot become nve/sphere\n"
+    ));
+}
+
+#[test]
+fn a_group_that_does_not_exist_is_located_with_suggestions() {
+    let run = deck(
+        &format!("{BOX}group mobile type 1\nfix i mobil nve/sphere\n"),
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr.starts_with(
+            "in.deck:6:7: error: group 'mobil' does not exist (did you mean 'mobile'?)\n"
+        ),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn an_undefined_id_in_a_formula_is_named() {
+    let run = deck(
+        &format!("{BOX}variable k equal c_rke*2\nprint \"$k\"\n"),
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr.contains("compute ID 'rke' does not exist"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn a_missing_material_property_names_the_line_that_defines_it() {
+    let run = deck(
+        &format!(
+            "{BOX}pair_style gran model hertz tangential history\npair_coeff * *\n\
+             fix m1 all property/global youngsModulus peratomtype 5e6\nrun 1\n"
+        ),
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert!(run.stderr.contains("poissonsRatio"), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("fix ID all property/global poissonsRatio peratomtype"),
+        "{}",
+        run.stderr
+    );
+}

@@ -7,6 +7,7 @@ use crate::deck::suggest::did_you_mean;
 use crate::deck::words::Word;
 use crate::engine::particles::{NewParticle, Vec3};
 use crate::regions::RegionContext;
+use crate::registry::Registry;
 use crate::session::Session;
 
 /// Radius and density a new particle gets in LIGGGHTS's granular atom style: diameter 1,
@@ -192,6 +193,55 @@ fn values(s: &Session, word: &Word, what: &str, selected: &[usize]) -> DeckResul
     Ok(vec![v; selected.len()])
 }
 
+/// The `set` keywords wetdem implements.
+const SET_KEYWORDS: [&str; 14] = [
+    "type",
+    "diameter",
+    "density",
+    "mass",
+    "x",
+    "y",
+    "z",
+    "vx",
+    "vy",
+    "vz",
+    "omegax",
+    "omegay",
+    "omegaz",
+    "property/atom",
+];
+
+/// `set` keywords of LIGGGHTS (set.html) that wetdem does not implement yet.
+const UNSUPPORTED_SET_KEYWORDS: &[&str] = &[
+    "type/fraction",
+    "mol",
+    "charge",
+    "quat",
+    "quat/random",
+    "quat_direct",
+    "shape",
+    "length",
+    "tri",
+    "theta",
+    "angmom",
+    "volume",
+    "image",
+    "bond",
+    "angle",
+    "dihedral",
+    "improper",
+    "meso_e",
+    "meso_cv",
+    "meso_rho",
+    "sphkernel",
+    "add",
+    "until",
+    "blockiness",
+    "inertiax",
+    "inertiay",
+    "inertiaz",
+];
+
 /// `set atom|type|group|region ID KEYWORD VALUE ...` for type, diameter, density, mass,
 /// x y z, vx vy vz, omegax omegay omegaz, image, property/atom NAME. Prints
 /// `  N settings made for KEYWORD` per keyword, as LIGGGHTS does.
@@ -207,26 +257,12 @@ pub fn set(s: &mut Session, a: Args) -> DeckResult<()> {
     }
     let mut i = 2;
     while i < a.len() {
-        let keyword = a.choice(
-            i,
-            "set keyword",
-            &[
-                "type",
-                "diameter",
-                "density",
-                "mass",
-                "x",
-                "y",
-                "z",
-                "vx",
-                "vy",
-                "vz",
-                "omegax",
-                "omegay",
-                "omegaz",
-                "property/atom",
-            ],
-        )?;
+        let mut keywords: Registry<()> =
+            Registry::new("set keyword", "set", UNSUPPORTED_SET_KEYWORDS);
+        for k in SET_KEYWORDS {
+            keywords.add(k, "set STYLE ID KEYWORD VALUE ...", ());
+        }
+        let keyword = keywords.lookup(a.word(i, "set keyword")?)?.name;
         let (name, value_word) = if keyword == "property/atom" {
             (
                 Some(a.word(i + 1, "property name")?),

@@ -2,6 +2,7 @@
 
 pub mod accepted;
 pub mod atoms;
+pub mod group;
 pub mod modify;
 pub mod neighbor;
 pub mod output;
@@ -49,13 +50,14 @@ pub fn registry() -> Registry<CommandFn> {
         .add("create_atoms", "create_atoms TYPE single X Y Z | box | region REGION-ID [units box|lattice]", atoms::create_atoms)
         .add("set", "set atom|type|group|region ID KEYWORD VALUE ...", atoms::set)
         .add("velocity", "velocity GROUP set VX VY VZ | zero linear | ramp VDIM VLO VHI DIM CLO CHI [units box|lattice] [sum yes|no]", atoms::velocity)
+        .add("group", "group ID region R | type T... | id I... | subtract G1 G2... | union G... | intersect G... | delete | clear", group::group)
         .add("fix", "fix ID GROUP STYLE ARGS...", modify::fix)
         .add("unfix", "unfix ID", modify::unfix)
         .add("compute", "compute ID GROUP STYLE ARGS...", modify::compute)
         .add("uncompute", "uncompute ID", modify::uncompute)
         .add("neighbor", "neighbor SKIN bin", neighbor::neighbor)
         .add("neigh_modify", "neigh_modify [delay N] [every M] [check yes|no] [once yes|no] [exclude type M N | group G1 G2 | none]", neighbor::neigh_modify)
-        .add("pair_style", "pair_style gran model M [tangential T] [rolling_friction R] [cohesion C] [keywords] | none", pair::pair_style)
+        .add("pair_style", "pair_style gran model M [tangential T] [cohesion C] [rolling_friction R] [keywords] | none", pair::pair_style)
         .add("pair_coeff", "pair_coeff * *", pair::pair_coeff)
         .add("thermo", "thermo N", output::thermo)
         .add("thermo_style", "thermo_style one | custom KEYWORD...", output::thermo_style)

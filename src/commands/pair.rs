@@ -7,7 +7,7 @@ use crate::engine::run::PairStyle;
 use crate::registry::{liggghts_names, Registry};
 use crate::session::Session;
 
-/// `pair_style gran model M [tangential T] [rolling_friction R] [cohesion C] [keywords]` or
+/// `pair_style gran model M [tangential T] [cohesion C] [rolling_friction R] [keywords]` or
 /// `pair_style none`. The model's force field is built at the next run's set-up, when every
 /// material property it needs must be defined.
 pub fn pair_style(s: &mut Session, a: Args) -> DeckResult<()> {
@@ -17,7 +17,7 @@ pub fn pair_style(s: &mut Session, a: Args) -> DeckResult<()> {
     styles
         .add(
             "gran",
-            "pair_style gran model M [tangential T] [rolling_friction R] [cohesion C] [keywords]",
+            "pair_style gran model M [tangential T] [cohesion C] [rolling_friction R] [keywords]",
             (),
         )
         .add("none", "pair_style none", ());

@@ -92,7 +92,7 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
     for w in warnings {
         s.warn(w);
     }
-    let summary = result?;
+    let summary = result.map_err(Diagnostic::while_running)?;
     if post {
         print_summary(s, &summary);
     }

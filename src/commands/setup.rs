@@ -7,12 +7,18 @@ use crate::deck::numfmt::format_g;
 use crate::engine::domain::{parse_boundary, Domain};
 use crate::engine::lattice::Lattice;
 use crate::regions::{parse_region_command, RegionCommand, RegionContext};
+use crate::registry::{liggghts_names, Registry};
 use crate::session::Session;
 
 /// `atom_style granular|sphere`: spheres with radius, density, angular velocity and torque.
 pub fn atom_style(s: &mut Session, a: Args) -> DeckResult<()> {
     a.expect_count(1, 1)?;
-    let style = a.choice(0, "atom style", &["granular", "sphere"])?;
+    let mut styles: Registry<()> =
+        Registry::new("atom style", "atom_style", liggghts_names::ATOM_STYLES);
+    styles
+        .add("granular", "atom_style granular", ())
+        .add("sphere", "atom_style sphere", ());
+    let style = styles.lookup(&a.words[0])?.name;
     if s.sim.domain.is_some() {
         return Err(a.words[0].error("atom_style must come before the box is created"));
     }

@@ -28,6 +28,9 @@ pub struct Diagnostic {
     pub expected: Option<String>,
     /// How to fix it, where that is known.
     pub hint: Option<String>,
+    /// The command was well formed and failed while acting (a run that stopped): its
+    /// expected form would not help, so none is added.
+    pub while_running: bool,
 }
 
 impl Diagnostic {
@@ -40,6 +43,7 @@ impl Diagnostic {
             message: message.into(),
             expected: None,
             hint: None,
+            while_running: false,
         }
     }
 
@@ -73,9 +77,15 @@ impl Diagnostic {
         self
     }
 
-    /// Adds the expected form unless one is already there.
+    /// Marks an error that happened while a well-formed command acted.
+    pub fn while_running(mut self) -> Self {
+        self.while_running = true;
+        self
+    }
+
+    /// Adds the expected form unless one is already there (or the command was well formed).
     pub fn or_expected(self, expected: &str) -> Self {
-        if self.expected.is_some() {
+        if self.expected.is_some() || self.while_running {
             self
         } else {
             self.expected(expected)

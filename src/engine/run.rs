@@ -123,7 +123,7 @@ impl Simulation {
         timings: &mut Timings,
     ) -> Result<(), Diagnostic> {
         if self.domain.is_none() {
-            return Err(Diagnostic::error("run needs a box").hint("create it with create_box"));
+            return Err(Diagnostic::error("run needs the box").hint("create it with create_box"));
         }
         if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
         {
@@ -170,7 +170,7 @@ impl Simulation {
     /// model and its material properties, every fix's initialisation), without stepping.
     pub fn check_run(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
         if self.domain.is_none() {
-            return Err(Diagnostic::error("run needs a box").hint("create it with create_box"));
+            return Err(Diagnostic::error("run needs the box").hint("create it with create_box"));
         }
         self.prepare(out)
     }

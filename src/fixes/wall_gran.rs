@@ -13,7 +13,7 @@ use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::Simulation;
 
 /// The expected form.
-pub const USAGE: &str = "fix ID group wall/gran model M [tangential T] [rolling_friction R] [cohesion C] primitive type T xplane|yplane|zplane POS | xcylinder|ycylinder|zcylinder R C1 C2 [shear x|y|z V] [model keywords]";
+pub const USAGE: &str = "fix ID group wall/gran model M [tangential T] [cohesion C] [rolling_friction R] primitive type T xplane|yplane|zplane POS | xcylinder|ycylinder|zcylinder R C1 C2 [shear x|y|z V] [model keywords]";
 
 /// A granular primitive wall.
 pub struct WallGran {

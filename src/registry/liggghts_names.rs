@@ -1,5 +1,5 @@
-//! Names LIGGGHTS 3.8 documents (Section_commands of its manual, pair_gran and the gran_*
-//! pages) that wetdem does not implement yet. A name moves out of these lists when its
+//! Names LIGGGHTS 3.8 knows (Section_commands of its manual, and `liggghts -h` of the
+//! Debian build) that wetdem does not implement yet. A name moves out of these lists when its
 //! style is registered; `tests/registry.rs` checks that no name is in both places.
 
 /// Top-level commands.
@@ -16,9 +16,13 @@ pub const COMMANDS: &[&str] = &[
     "dump",
     "dump_modify",
     "fix_modify",
-    "group",
+    "hard_particles",
     "info",
+    "kspace_style",
     "mass",
+    "min_modify",
+    "min_style",
+    "minimize",
     "neigh_settings",
     "neighbor_skin",
     "orient",
@@ -29,16 +33,15 @@ pub const COMMANDS: &[&str] = &[
     "read_restart",
     "replicate",
     "restart",
+    "rotate",
     "run_style",
+    "run_time",
     "shell",
+    "soft_particles",
     "undump",
     "write_data",
     "write_dump",
     "write_restart",
-    "minimize",
-    "min_style",
-    "min_modify",
-    "kspace_style",
 ];
 
 /// Fix styles.
@@ -48,6 +51,7 @@ pub const FIXES: &[&str] = &[
     "ave/atom",
     "ave/correlate",
     "ave/euler",
+    "ave/euler/stress",
     "ave/histo",
     "ave/spatial",
     "ave/time",
@@ -57,14 +61,32 @@ pub const FIXES: &[&str] = &[
     "box/relax",
     "buoyancy",
     "check/timestep/gran",
+    "check/timestep/sph",
+    "concave",
+    "contacthistory",
+    "contacthistory/mesh",
+    "contactproperty/atom",
+    "contactproperty/atom/wall",
     "continuum/weighted",
     "couple/cfd",
+    "couple/cfd/convection",
+    "couple/cfd/convectiveImpl",
+    "couple/cfd/dragforce",
+    "couple/cfd/force",
+    "couple/cfd/force/implicit",
+    "couple/cfd/radiation",
+    "couple/cfd/speciesConvection",
+    "couple/lb/onetoone",
+    "custom_property/global",
     "deform",
+    "deform/check",
+    "diam/max",
     "drag",
     "dt/reset",
     "efield",
     "enforce2d",
     "external",
+    "fiber/spring/simple",
     "freeze",
     "heat/gran",
     "heat/gran/conduction",
@@ -72,6 +94,7 @@ pub const FIXES: &[&str] = &[
     "insert/rate/region",
     "insert/stream",
     "lineforce",
+    "liquidtransport/evaporation",
     "massflow/mesh",
     "massflow/mesh/sieve",
     "mesh/surface",
@@ -80,19 +103,26 @@ pub const FIXES: &[&str] = &[
     "momentum",
     "move",
     "move/mesh",
+    "move/mesh/file",
+    "move/mesh/gran",
     "multicontact/halfspace",
     "multisphere",
     "multisphere/break",
+    "multisphere/nointegration",
+    "neighlist/mesh",
     "nve",
     "nve/asphere",
     "nve/asphere/noforce",
     "nve/limit",
     "nve/line",
     "nve/noforce",
+    "nve/sph",
+    "nve/sph/stationary",
     "nve/superquadric",
     "particledistribution/discrete",
     "particledistribution/discrete/massbased",
     "particledistribution/discrete/numberbased",
+    "particletemplate/multiplespheres",
     "particletemplate/multisphere",
     "particletemplate/sphere",
     "particletemplate/superquadric",
@@ -101,8 +131,12 @@ pub const FIXES: &[&str] = &[
     "print",
     "property/atom",
     "property/atom/regiontracer/time",
+    "property/atom/timetracer",
     "property/atom/tracer",
     "property/atom/tracer/stream",
+    "property/atomtype",
+    "property/atomtypepair",
+    "region/variable",
     "rigid",
     "rigid/nph",
     "rigid/npt",
@@ -119,13 +153,13 @@ pub const FIXES: &[&str] = &[
     "spring/self",
     "store/force",
     "store/state",
+    "transportequation/scalar",
     "viscous",
+    "wall/gran/hertz/history",
     "wall/reflect",
     "wall/region",
     "wall/region/sph",
-    "liquidtransport/evaporation",
-    "transportequation/scalar",
-    "wall/gran/hertz/history",
+    "wall/sph",
 ];
 
 /// Compute styles.
@@ -169,80 +203,65 @@ pub const COMPUTES: &[&str] = &[
     "rdf",
     "reduce",
     "reduce/region",
+    "reduce/sph",
     "rigid",
     "slice",
     "stress/atom",
-    "voronoi/atom",
-    "wall/gran/local",
     "temp",
     "temp/sphere",
+    "voronoi/atom",
+    "wall/gran/local",
 ];
 
 /// Region styles.
-pub const REGIONS: &[&str] = &[
-    "block",
-    "cone",
-    "cylinder",
-    "plane",
-    "prism",
-    "sphere",
-    "union",
-    "intersect",
-    "mesh/tet",
-    "wedge",
-];
+pub const REGIONS: &[&str] = &["mesh/tet", "wedge"];
 
 /// Dump styles.
 pub const DUMPS: &[&str] = &[
     "atom",
+    "atom/vtk",
     "cfg",
     "custom",
     "custom/vtk",
+    "custom/vtm",
     "dcd",
+    "decomposition/vtk",
+    "euler/vtk",
     "image",
     "local",
     "local/gran/vtk",
-    "movie",
-    "xtc",
-    "xyz",
+    "mesh/gran/VTK",
     "mesh/stl",
     "mesh/vtk",
-    "mesh/gran/VTK",
-    "decomposition/vtk",
+    "mesh/vtm",
+    "movie",
+    "stl",
+    "xtc",
+    "xyz",
 ];
 
 /// `pair_style` styles.
 pub const PAIR_STYLES: &[&str] = &[
     "bubble",
+    "gran_bubble",
     "hybrid",
     "hybrid/overlay",
+    "line/lj",
     "soft",
     "sph/artVisc/tensCorr",
 ];
 
 /// Normal contact models (`model ...` of pair gran and wall/gran).
-pub const NORMAL_MODELS: &[&str] = &[
-    "hertz",
-    "hooke",
-    "hertz/stiffness",
-    "hooke/stiffness",
-    "hooke/hysteresis",
-    "edinburgh",
-    "thornton_ning",
-    "luding",
-];
+pub const NORMAL_MODELS: &[&str] = &["edinburgh", "thornton_ning", "luding"];
 
 /// Tangential models (`tangential ...`).
-pub const TANGENTIAL_MODELS: &[&str] = &["history", "no_history", "history/luding"];
+pub const TANGENTIAL_MODELS: &[&str] = &["history/luding"];
 
 /// Rolling-friction models (`rolling_friction ...`).
-pub const ROLLING_MODELS: &[&str] = &["off", "cdt", "epsd", "epsd2", "epsd3", "luding"];
+pub const ROLLING_MODELS: &[&str] = &["epsd3", "luding"];
 
 /// Cohesion models (`cohesion ...`).
 pub const COHESION_MODELS: &[&str] = &[
-    "off",
-    "sjkr",
-    "sjkr2",
     "easo/capillary/viscous",
     "washino/capillary/viscous",
     "bond",
@@ -252,4 +271,18 @@ pub const COHESION_MODELS: &[&str] = &[
 ];
 
 /// Surface models (`surface ...`).
-pub const SURFACE_MODELS: &[&str] = &["default", "superquadric", "multicontact"];
+pub const SURFACE_MODELS: &[&str] = &["superquadric", "multicontact"];
+
+/// Atom styles (`atom_style ...`).
+pub const ATOM_STYLES: &[&str] = &[
+    "atomic",
+    "charge",
+    "ellipsoid",
+    "full",
+    "hybrid",
+    "line",
+    "molecular",
+    "sph",
+    "sph/var",
+    "tri",
+];
