@@ -1,11 +1,11 @@
 //! `compute ID group erotate/sphere` (compute_erotate_sphere.html): rotational kinetic
 //! energy of spheres, sum of 1/2 I omega^2 with I = 0.4 m R^2 (energy units); see
-//! [`Particles::rotational_energy`].
+//! [`crate::engine::particles::Particles::rotational_energy`].
 
 use super::{Compute, ComputeHeader};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
-use crate::engine::particles::Particles;
+use crate::engine::Simulation;
 
 /// The expected form.
 pub const USAGE: &str = "compute ID group erotate/sphere";
@@ -34,7 +34,7 @@ impl Compute for ErotateSphere {
         "erotate/sphere"
     }
 
-    fn scalar(&self, p: &Particles) -> Option<f64> {
-        Some(p.rotational_energy(self.group_bit))
+    fn scalar(&self, sim: &Simulation) -> Option<f64> {
+        Some(sim.particles.rotational_energy(self.group_bit))
     }
 }

@@ -4,7 +4,7 @@
 use super::{Compute, ComputeHeader};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
-use crate::engine::particles::Particles;
+use crate::engine::Simulation;
 
 /// The expected form.
 pub const USAGE: &str = "compute ID group ke";
@@ -33,7 +33,7 @@ impl Compute for Ke {
         "ke"
     }
 
-    fn scalar(&self, p: &Particles) -> Option<f64> {
-        Some(p.translational_energy(self.group_bit))
+    fn scalar(&self, sim: &Simulation) -> Option<f64> {
+        Some(sim.particles.translational_energy(self.group_bit))
     }
 }

@@ -6,7 +6,7 @@ pub mod ke;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
-use crate::engine::particles::Particles;
+use crate::engine::Simulation;
 use crate::registry::{liggghts_names, Registry};
 
 /// A compute.
@@ -16,11 +16,17 @@ pub trait Compute: Send + Sync {
     /// Its style name.
     fn style(&self) -> &'static str;
     /// Its global scalar (`c_ID`), if it has one.
-    fn scalar(&self, _particles: &Particles) -> Option<f64> {
+    fn scalar(&self, _sim: &Simulation) -> Option<f64> {
         None
     }
     /// Element `index` (1-based) of its global vector (`c_ID[i]`), if it has one.
-    fn vector(&self, _particles: &Particles, _index: usize) -> Option<f64> {
+    fn vector(&self, _sim: &Simulation, _index: usize) -> Option<f64> {
+        None
+    }
+    /// Its per-particle values (`c_ID` or `c_ID[k]` in dumps and atom-style variables): one
+    /// value per particle, in particle order, for column `k` (1-based; None for a compute
+    /// with a single per-particle value), if it produces per-particle data.
+    fn per_atom(&self, _sim: &Simulation, _column: Option<usize>) -> Option<Vec<f64>> {
         None
     }
 }

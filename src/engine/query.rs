@@ -194,8 +194,8 @@ impl Simulation {
             )
         })?;
         let value = match index {
-            None => compute.scalar(&self.particles),
-            Some(i) => compute.vector(&self.particles, i),
+            None => compute.scalar(self),
+            Some(i) => compute.vector(self, i),
         };
         value.ok_or_else(|| match index {
             None => format!("compute {id} ({}) has no global scalar", compute.style()),
