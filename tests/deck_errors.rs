@@ -294,3 +294,26 @@ fn a_missing_material_property_names_the_line_that_defines_it() {
         run.stderr
     );
 }
+
+#[test]
+fn check_mode_leaves_out_errors_caused_by_an_earlier_failure() {
+    // The group line fails (unknown style), so the fix using the group would fail too: only
+    // the first error is shown, the second is counted.
+    let run = deck(
+        &format!("{BOX}group mobile tpye 1\nfix i mobile nve/sphere\nrun 10\n"),
+        &["--check"],
+    );
+    assert_eq!(run.status, 1);
+    assert_eq!(run.stderr.matches(": error: ").count(), 1, "{}", run.stderr);
+    assert!(
+        run.stderr.contains("expected group style"),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr
+            .contains("check: 1 error, 0 warnings (1 further error caused by these not shown)"),
+        "{}",
+        run.stderr
+    );
+}

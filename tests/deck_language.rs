@@ -218,3 +218,90 @@ fn print_writes_and_appends_files_and_the_log_echoes_substitutions() {
         run.log
     );
 }
+
+#[test]
+fn jump_to_another_file_and_label_continues_there() {
+    // jump.html: the current file is closed and FILE read from LABEL on.
+    let run = run_in(
+        &[
+            ("in.deck", "print one\njump in.other part2\nprint never\n"),
+            ("in.other", "print skipped\nlabel part2\nprint two\n"),
+        ],
+        &["-in", "in.deck", "-log", "none"],
+        None,
+    );
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert_eq!(printed(&run), ["one", "two"]);
+}
+
+#[test]
+fn next_advances_several_variables_and_ends_the_loop_when_one_runs_out() {
+    // next.html: all named variables advance; the shortest list ends the loop and every
+    // named variable is deleted.
+    let run = deck(
+        "variable a index x y z
+variable b index 1 2
+label l
+print \"$a$b\"
+next a b
+jump SELF l
+variable a index fresh
+print \"$a\"
+",
+        &[],
+    );
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert_eq!(printed(&run), ["x1", "y2", "fresh"]);
+}
+
+#[test]
+fn echo_and_log_commands_route_the_echo() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("in.deck"),
+        "echo screen\nprint a\necho none\nprint b\nlog other.log\nprint c\nlog other.log append\nprint d\n",
+    )
+    .unwrap();
+    let run = common::run_at(dir.path(), &["-in", "in.deck"], None);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    // echo screen shows "print a" before its output; after echo none only outputs.
+    assert_eq!(printed(&run), ["print a", "a", "echo none", "b", "c", "d"]);
+    let other = std::fs::read_to_string(dir.path().join("other.log")).unwrap();
+    assert_eq!(other, "c\nd\n");
+    // The default log received everything up to the switch.
+    assert!(run.log.contains("a\n") && run.log.contains("b\n") && !run.log.contains("c\n"));
+}
+
+#[test]
+fn screen_and_echo_flags() {
+    let run = deck("print hello\n", &["-echo", "both", "-screen", "none"]);
+    assert_eq!(run.status, 0);
+    assert_eq!(run.stdout, "");
+    let run = deck("print hello\n", &["-e", "screen"]);
+    assert_eq!(printed(&run), ["print hello", "hello"]);
+}
+
+#[test]
+fn errors_inside_an_if_command_point_into_the_quoted_text() {
+    let run = deck(
+        "variable n equal 1\nif \"$n > 0\" then \"timestep -1\"\n",
+        &[],
+    );
+    assert_eq!(run.status, 1);
+    assert!(
+        run.stderr
+            .starts_with("in.deck:2:28: error: timestep must be positive, found -1\n"),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn clear_keeps_variables() {
+    let run = deck(
+        "variable keep string here\natom_style granular\nclear\natom_style granular\nprint \"${keep}\"\n",
+        &[],
+    );
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert_eq!(printed(&run), ["here"]);
+}
