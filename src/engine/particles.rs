@@ -73,6 +73,8 @@ pub struct Particles {
     /// Optional quantities.
     pub properties: Properties,
     index_of_id: HashMap<i64, usize>,
+    /// The largest ID ever given, so that new IDs never repeat a deleted one's.
+    max_id: i64,
 }
 
 /// What a new particle starts with.
@@ -101,15 +103,16 @@ impl Particles {
         self.id.is_empty()
     }
 
-    /// The largest ID in use (0 if none).
+    /// The largest ID given so far (0 if none).
     pub fn max_id(&self) -> i64 {
-        self.id.iter().copied().max().unwrap_or(0)
+        self.max_id
     }
 
     /// Adds a particle at rest in group `all`; returns its index. Mass from density and
     /// radius: m = 4/3 pi r^3 rho. Optional columns get zeros (their owners set defaults).
     pub fn push(&mut self, p: NewParticle) -> usize {
-        let id = if p.id > 0 { p.id } else { self.max_id() + 1 };
+        let id = if p.id > 0 { p.id } else { self.max_id + 1 };
+        self.max_id = self.max_id.max(id);
         let index = self.len();
         self.id.push(id);
         self.kind.push(p.kind);
