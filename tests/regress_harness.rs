@@ -15,7 +15,8 @@ fn harness(wetdem: &str) -> (i32, String) {
         .args(["--wetdem", wetdem])
         .output()
         .expect("python3 runs");
-    let text = String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
     (out.status.code().unwrap_or(-1), text)
 }
 

@@ -16,6 +16,11 @@ use super::surface;
 use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot};
+use rayon::prelude::*;
+
+/// Lists shorter than this run the serial loop: below it, spreading the work over threads
+/// costs more than it saves.
+const PARALLEL_MIN_PAIRS: usize = 2048;
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
 
@@ -96,6 +101,59 @@ where
             slots,
             range_factor,
         }
+    }
+
+    /// The pair loop on several threads, bitwise identical to the serial loop: every entry's
+    /// contact is evaluated independently (each owns its history slice), then each
+    /// particle sums its contributions in increasing entry order, the order in which the
+    /// serial loop adds them.
+    fn compute_pairs_parallel(
+        &self,
+        p: &mut Particles,
+        pairs: &mut PairList,
+        domain: &Domain,
+        step: Step,
+    ) {
+        let parts = pairs.parallel_parts();
+        let (owner, partners) = (parts.owner, parts.partners);
+        let h = parts.history_len;
+        let particles: &Particles = p;
+        let evaluate = |k: usize, hist: &mut [f64]| {
+            let (i, j) = (owner[k], partners[k]);
+            let delta = pair_delta(domain, &particles.x[i], &particles.x[j]);
+            let mut scratch = C::Scratch::default();
+            self.pair(particles, i, j, delta, hist, &mut scratch, step)
+        };
+        let forces: Vec<Option<Forces>> = if h > 0 {
+            parts
+                .history
+                .par_chunks_mut(h)
+                .enumerate()
+                .map(|(k, hist)| evaluate(k, hist))
+                .collect()
+        } else {
+            (0..owner.len())
+                .into_par_iter()
+                .map(|k| evaluate(k, &mut []))
+                .collect()
+        };
+        let (offsets, incidence) = (parts.incidence_offsets, parts.incidence);
+        p.f.par_iter_mut()
+            .zip(p.torque.par_iter_mut())
+            .enumerate()
+            .for_each(|(a, (f, t))| {
+                for &e in &incidence[offsets[a]..offsets[a + 1]] {
+                    if let Some(acc) = &forces[e / 2] {
+                        if e % 2 == 0 {
+                            *f += acc.fi;
+                            *t += acc.ti;
+                        } else {
+                            *f += acc.fj;
+                            *t += acc.tj;
+                        }
+                    }
+                }
+            });
     }
 
     #[inline]
@@ -314,6 +372,13 @@ where
             dt,
             update: update_history,
         };
+        if !C::PER_PASS_STATE
+            && pairs.len() >= PARALLEL_MIN_PAIRS
+            && rayon::current_num_threads() > 1
+        {
+            self.compute_pairs_parallel(p, pairs, domain, step);
+            return;
+        }
         let mut scratch = self.cohesion.begin(p);
         let (offsets, partners, history, h) = pairs.parts_mut();
         for i in 0..offsets.len() - 1 {

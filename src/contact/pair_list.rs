@@ -44,6 +44,15 @@ pub struct PairList {
     partners: Vec<usize>,
     ids: Vec<[i64; 2]>,
     history: Vec<f64>,
+    /// The owner i of each entry (the CSR row), for loops over entries.
+    owner: Vec<usize>,
+    /// For each particle, the entries it takes part in, in increasing entry order, coded as
+    /// `2k` (it is the owner of entry k) or `2k + 1` (the partner): CSR with
+    /// `incidence_offsets`. Summing a particle's contributions in this order reproduces the
+    /// serial loop's summation order exactly, which makes the parallel force loop bitwise
+    /// identical to the serial one.
+    incidence_offsets: Vec<usize>,
+    incidence: Vec<usize>,
 }
 
 impl PairList {
@@ -58,6 +67,9 @@ impl PairList {
             partners: Vec::new(),
             ids: Vec::new(),
             history: Vec::new(),
+            owner: Vec::new(),
+            incidence_offsets: vec![0],
+            incidence: Vec::new(),
         }
     }
 
@@ -216,11 +228,62 @@ impl PairList {
                 };
             }
         }
+        self.owner = (0..n)
+            .flat_map(|i| std::iter::repeat_n(i, offsets[i + 1] - offsets[i]))
+            .collect();
+        let mut counts = vec![0usize; n + 1];
+        for (k, &j) in partners.iter().enumerate() {
+            counts[self.owner[k] + 1] += 1;
+            counts[j + 1] += 1;
+        }
+        for a in 0..n {
+            counts[a + 1] += counts[a];
+        }
+        let mut next = counts.clone();
+        let mut incidence = vec![0usize; 2 * total];
+        for (k, &j) in partners.iter().enumerate() {
+            for (a, side) in [(self.owner[k], 0), (j, 1)] {
+                incidence[next[a]] = 2 * k + side;
+                next[a] += 1;
+            }
+        }
+        self.incidence_offsets = counts;
+        self.incidence = incidence;
         self.offsets = offsets;
         self.partners = partners;
         self.ids = ids;
         self.history = history;
     }
+
+    /// What the parallel force loop needs: the owner and partner of every entry, the
+    /// histories, the history length, and the per-particle incidence lists (see the field
+    /// `incidence`).
+    pub(crate) fn parallel_parts(&mut self) -> ParallelParts<'_> {
+        ParallelParts {
+            owner: &self.owner,
+            partners: &self.partners,
+            history: &mut self.history,
+            history_len: self.history_len,
+            incidence_offsets: &self.incidence_offsets,
+            incidence: &self.incidence,
+        }
+    }
+}
+
+/// Borrowed pieces of a [`PairList`] for the parallel force loop.
+pub(crate) struct ParallelParts<'a> {
+    /// Owner of each entry.
+    pub owner: &'a [usize],
+    /// Partner of each entry.
+    pub partners: &'a [usize],
+    /// Histories, `history_len` per entry.
+    pub history: &'a mut [f64],
+    /// History values per entry.
+    pub history_len: usize,
+    /// CSR offsets of the incidence lists.
+    pub incidence_offsets: &'a [usize],
+    /// Incidence lists: `2k` (owner of entry k) or `2k + 1` (partner).
+    pub incidence: &'a [usize],
 }
 
 #[cfg(test)]

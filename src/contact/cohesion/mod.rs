@@ -38,6 +38,11 @@ pub trait CohesionModel: Send + Sync + 'static {
     /// Per-pass working data (per-particle snapshots, flux accumulators).
     type Scratch: Default + Send;
 
+    /// Whether `touching`/`close` record state in the scratch that `end` applies (per-pass
+    /// data such as liquid fluxes). Such models run the serial pair loop; models without it
+    /// may have their contacts evaluated in parallel, each with a fresh scratch.
+    const PER_PASS_STATE: bool = false;
+
     /// The interaction range as a multiple of the contact distance `R_i + R_j` (>= 1);
     /// 1 for dry models. LIGGGHTS's neighbour `contact_distance_factor`.
     #[inline]

@@ -1,0 +1,78 @@
+//! The parallel pair loop gives bitwise the same trajectory as the serial one: a dense FCC
+//! bed of 864 overlapping particles (about 4000 listed pairs, above the parallel threshold
+//! of 2048) run with one and with two threads prints identical 17-digit thermo values.
+
+mod common;
+
+const DECK: &str = "
+atom_style      granular
+boundary        f f f
+units           si
+region          domain block -0.0002 0.0166 -0.0002 0.0166 -0.0002 0.0166 units box
+create_box      1 domain
+neighbor        0.0004 bin
+neigh_modify    delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style      gran model hertz tangential history
+pair_coeff      * *
+timestep        1e-5
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix wz1 all wall/gran model hertz tangential history primitive type 1 zplane -0.0002
+lattice         fcc 0.0028 origin 0.25 0.25 0.25
+region          fill block 0 0.0162 0 0.0162 0 0.0162 units box
+create_atoms    1 region fill
+set             group all diameter 0.00200 density 2500
+velocity        all set 0.01 0 -0.02 units box
+set             atom 7 vx 0.3
+fix             integr all nve/sphere
+variable        x7 equal x[7]
+variable        w7 equal omegay[7]
+variable        f100 equal fz[100]
+thermo_style    custom step atoms ke v_x7 v_w7 v_f100
+thermo_modify   format float %.17g
+thermo          50
+run             200
+";
+
+fn thermo_lines(threads: &str) -> Vec<String> {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("in.deck"), DECK).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
+        .args(["-in", "in.deck", "-log", "none"])
+        .env("RAYON_NUM_THREADS", threads)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<String> = text
+        .lines()
+        .skip_while(|l| !l.trim_start().starts_with("Step"))
+        .take_while(|l| !l.starts_with("Loop time"))
+        .map(String::from)
+        .collect();
+    assert!(
+        lines.len() == 6,
+        "expected a header and 5 thermo lines:\n{text}"
+    );
+    lines
+}
+
+#[test]
+fn one_and_two_threads_give_bitwise_identical_trajectories() {
+    let one = thermo_lines("1");
+    let two = thermo_lines("2");
+    assert_eq!(one, two);
+    // The deck really has contacts: the kinetic energy changes from its initial value.
+    assert_ne!(
+        one[1].split_whitespace().nth(2),
+        one[5].split_whitespace().nth(2)
+    );
+}
