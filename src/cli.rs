@@ -180,7 +180,36 @@ pub fn main(args: Vec<OsString>) -> i32 {
 pub fn help_text() -> String {
     let mut out = command().render_help().to_string();
     out.push_str("\nRegistered names, by kind:\n");
-    let kinds = [("Commands", commands::registry().names().collect::<Vec<_>>())];
+    use crate::contact::spec;
+    let kinds = [
+        ("Commands", commands::registry().names().collect::<Vec<_>>()),
+        ("Fix styles", crate::fixes::registry().names().collect()),
+        (
+            "Compute styles",
+            crate::computes::registry().names().collect(),
+        ),
+        (
+            "Region styles",
+            crate::regions::registry().names().collect(),
+        ),
+        (
+            "Normal models (pair gran, wall/gran)",
+            spec::normal_registry().names().collect(),
+        ),
+        (
+            "Tangential models",
+            spec::tangential_registry().names().collect(),
+        ),
+        (
+            "Cohesion models",
+            spec::cohesion_registry().names().collect(),
+        ),
+        (
+            "Rolling-friction models",
+            spec::rolling_registry().names().collect(),
+        ),
+        ("Surface models", spec::surface_registry().names().collect()),
+    ];
     for (kind, names) in kinds {
         out.push_str(&format!("\n{kind}:\n"));
         for row in names.chunks(6) {

@@ -195,11 +195,32 @@ fn command_line_errors_exit_with_status_2() {
 }
 
 #[test]
-fn help_lists_every_registered_command() {
+fn help_lists_every_registered_command_and_style_by_kind() {
     let run = run_in(&[], &["-h"], None);
     assert_eq!(run.status, 0);
-    for name in ["variable", "jump", "print", "timestep", "atom_modify"] {
+    for name in [
+        "variable",
+        "jump",
+        "print",
+        "timestep",
+        "atom_modify",
+        "wall/gran",
+        "erotate/sphere",
+        "block",
+        "hertz",
+        "epsd2",
+    ] {
         assert!(run.stdout.contains(name), "{name} missing from -help");
+    }
+    for kind in [
+        "Commands:",
+        "Fix styles:",
+        "Compute styles:",
+        "Region styles:",
+        "Normal models",
+        "Cohesion models:",
+    ] {
+        assert!(run.stdout.contains(kind), "{kind} missing from -help");
     }
     let version = run_in(&[], &["--version"], None);
     assert_eq!(

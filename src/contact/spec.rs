@@ -201,7 +201,7 @@ pub const MODEL_USAGE: &str =
     "model NAME [tangential NAME] [cohesion NAME] [rolling_friction NAME] \
                                [surface default] [keyword on|off ...]";
 
-fn normal_registry() -> &'static Registry<NormalKind> {
+pub fn normal_registry() -> &'static Registry<NormalKind> {
     static R: OnceLock<Registry<NormalKind>> = OnceLock::new();
     R.get_or_init(|| {
         let mut r = Registry::new("normal model", "model", NORMAL_MODELS);
@@ -236,7 +236,7 @@ fn normal_registry() -> &'static Registry<NormalKind> {
     })
 }
 
-fn tangential_registry() -> &'static Registry<TangentialKind> {
+pub fn tangential_registry() -> &'static Registry<TangentialKind> {
     static R: OnceLock<Registry<TangentialKind>> = OnceLock::new();
     R.get_or_init(|| {
         let mut r = Registry::new("tangential model", "tangential", TANGENTIAL_MODELS);
@@ -251,7 +251,7 @@ fn tangential_registry() -> &'static Registry<TangentialKind> {
     })
 }
 
-fn cohesion_registry() -> &'static Registry<CohesionKind> {
+pub fn cohesion_registry() -> &'static Registry<CohesionKind> {
     static R: OnceLock<Registry<CohesionKind>> = OnceLock::new();
     R.get_or_init(|| {
         let mut r = Registry::new("cohesion model", "cohesion", COHESION_MODELS);
@@ -270,7 +270,7 @@ fn cohesion_registry() -> &'static Registry<CohesionKind> {
     })
 }
 
-fn rolling_registry() -> &'static Registry<RollingKind> {
+pub fn rolling_registry() -> &'static Registry<RollingKind> {
     static R: OnceLock<Registry<RollingKind>> = OnceLock::new();
     R.get_or_init(|| {
         let mut r = Registry::new("rolling_friction model", "rolling_friction", ROLLING_MODELS);
@@ -294,7 +294,7 @@ fn rolling_registry() -> &'static Registry<RollingKind> {
     })
 }
 
-fn surface_registry() -> &'static Registry<SurfaceKind> {
+pub fn surface_registry() -> &'static Registry<SurfaceKind> {
     static R: OnceLock<Registry<SurfaceKind>> = OnceLock::new();
     R.get_or_init(|| {
         let mut r = Registry::new("surface model", "surface", SURFACE_MODELS);
