@@ -14,6 +14,7 @@ use crate::deck::variables::{Variable, Variables};
 use crate::deck::words::{split_words, strip_comment, Word};
 use crate::engine::Simulation;
 use crate::output::console::Console;
+use crate::output::dump::Dumps;
 use crate::output::thermo::Thermo;
 use crate::registry::Registry;
 use std::path::{Path, PathBuf};
@@ -110,6 +111,8 @@ pub struct Session {
     pub sim: Simulation,
     /// Thermo output settings.
     pub thermo: Thermo,
+    /// The dumps.
+    pub dumps: Dumps,
     /// Run or check.
     pub mode: Mode,
     /// Number of errors reported.
@@ -139,6 +142,7 @@ impl Session {
             console,
             sim: Simulation::default(),
             thermo: Thermo::default(),
+            dumps: Dumps::default(),
             mode,
             error_count: 0,
             warning_count: 0,

@@ -2,6 +2,7 @@
 
 pub mod accepted;
 pub mod atoms;
+pub mod dump;
 pub mod group;
 pub mod modify;
 pub mod neighbor;
@@ -62,6 +63,9 @@ pub fn registry() -> Registry<CommandFn> {
         .add("thermo", "thermo N", output::thermo)
         .add("thermo_style", "thermo_style one | custom KEYWORD...", output::thermo_style)
         .add("thermo_modify", "thermo_modify [lost error|warn|ignore] [norm yes|no] [format int|float|N FORMAT] [flush yes|no]", output::thermo_modify)
+        .add("dump", "dump ID GROUP STYLE N FILE ARGS...  (STYLE: custom custom/vtk)", dump::dump)
+        .add("dump_modify", "dump_modify ID KEYWORD VALUE...  (KEYWORD: every first sort pad append format binary label flush buffer)", dump::dump_modify)
+        .add("undump", "undump ID", dump::undump)
         .add("run", "run N [upto] [pre yes|no] [post yes|no]", run::run);
     r
 }

@@ -9,7 +9,7 @@ use crate::fixes::{self, FixHeader};
 use crate::session::Session;
 
 /// Checks that an ID holds only letters, digits and underscores.
-fn check_id(word: &Word, what: &str) -> DeckResult<()> {
+pub(super) fn check_id(word: &Word, what: &str) -> DeckResult<()> {
     let ok = !word.text.is_empty()
         && word
             .text

@@ -1,5 +1,5 @@
-//! `run N [upto] [pre yes|no] [post yes|no]` (run.html) and the printing of a run: thermo
-//! lines and LIGGGHTS's end-of-run summary.
+//! `run N [upto] [pre yes|no] [post yes|no]` (run.html) and the output of a run: thermo
+//! lines, dump frames and LIGGGHTS's end-of-run summary.
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
@@ -8,29 +8,47 @@ use crate::deck::variables::Variables;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
 use crate::engine::Simulation;
 use crate::output::console::Console;
+use crate::output::dump::Dumps;
 use crate::output::thermo::Thermo;
 use crate::session::{Mode, Session};
 
-/// Prints what a run reports: thermo lines and warnings.
+/// Writes what a run reports: thermo lines, dump frames and warnings.
 struct Printer<'a> {
     console: &'a mut Console,
     thermo: &'a Thermo,
+    dumps: &'a mut Dumps,
     vars: &'a Variables,
     warnings: Vec<Diagnostic>,
 }
 
-impl RunOutput for Printer<'_> {
-    fn due(&self, sim: &Simulation, last: bool) -> bool {
+impl Printer<'_> {
+    /// Thermo prints every N steps and at the last step of a run.
+    fn thermo_due(&self, sim: &Simulation, last: bool) -> bool {
         last || (self.thermo.every > 0 && sim.step % self.thermo.every as i64 == 0)
     }
+}
 
-    fn write(&mut self, sim: &Simulation, first: bool, _last: bool) -> Result<(), String> {
+impl RunOutput for Printer<'_> {
+    fn due(&self, sim: &Simulation, last: bool) -> bool {
+        self.thermo_due(sim, last) || self.dumps.due(sim.step)
+    }
+
+    fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), Diagnostic> {
         if first {
             self.console.line(&self.thermo.header());
         }
-        let line = self.thermo.line(sim, self.vars)?;
-        self.console.line(&line);
-        Ok(())
+        if first || self.thermo_due(sim, last) {
+            let line = self
+                .thermo
+                .line(sim, self.vars)
+                .map_err(Diagnostic::error)?;
+            self.console.line(&line);
+        }
+        if first {
+            self.dumps.setup(sim, self.vars)
+        } else {
+            self.dumps.write_due(sim, self.vars)
+        }
     }
 
     fn warn(&mut self, warning: Diagnostic) {
@@ -76,11 +94,15 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
     let mut printer = Printer {
         console: &mut s.console,
         thermo: &s.thermo,
+        dumps: &mut s.dumps,
         vars: &s.vars,
         warnings: Vec::new(),
     };
     if s.mode == Mode::Check {
-        let checked = s.sim.check_run(&mut printer);
+        let checked = s
+            .sim
+            .check_run(&mut printer)
+            .and_then(|()| printer.dumps.check(printer.vars));
         let warnings = std::mem::take(&mut printer.warnings);
         for w in warnings {
             s.warn(w);

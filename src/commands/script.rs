@@ -356,6 +356,7 @@ pub fn clear(s: &mut Session, a: Args) -> DeckResult<()> {
     a.expect_count(0, 0)?;
     s.sim = Simulation::default();
     s.thermo = crate::output::thermo::Thermo::default();
+    s.dumps = crate::output::dump::Dumps::default();
     Ok(())
 }
 

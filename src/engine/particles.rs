@@ -235,9 +235,10 @@ impl Particles {
     }
 }
 
-/// Volume of a sphere, 4/3 pi r^3.
+/// Volume of a sphere, 4/3 pi r^3, evaluated as LIGGGHTS does (`4.0*PI/3.0 * r*r*r`, left
+/// to right), so that masses from `set density` agree to the last bit.
 pub fn sphere_volume(radius: f64) -> f64 {
-    4.0 / 3.0 * std::f64::consts::PI * radius.powi(3)
+    4.0 * std::f64::consts::PI / 3.0 * radius * radius * radius
 }
 
 /// Mass of a sphere of uniform density, 4/3 pi r^3 rho.

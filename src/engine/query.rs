@@ -57,8 +57,9 @@ impl Simulation {
         self.atom_vector(name, i)
     }
 
-    /// Position of particle i unwrapped across periodic boundaries.
-    fn unwrapped(&self, i: usize) -> Vec3 {
+    /// Position of particle i unwrapped across periodic boundaries: `x + image * L` per
+    /// component (box length L).
+    pub fn unwrapped(&self, i: usize) -> Vec3 {
         let p = &self.particles;
         match &self.domain {
             Some(d) => {
@@ -227,22 +228,41 @@ impl Simulation {
         })
     }
 
-    /// `f_NAME[k]` for particle i: component k (0-based, as LIGGGHTS indexes its per-particle
-    /// properties: `f_Temp[0]`, `f_directionalHeatFlux[2]`) of the per-particle property NAME.
-    pub fn fix_per_atom(&self, id: &str, index: Option<usize>, i: usize) -> Result<f64, String> {
+    /// The per-particle property that `f_NAME` (index None or `[0]`) or `f_NAME[k]` names,
+    /// and the component meant. LIGGGHTS's convention (observed with `fix property/atom`):
+    /// a scalar property is `f_NAME` or `f_NAME[0]` (`f_Temp[0]`); a vector property's
+    /// components are `f_NAME[1]` ... `f_NAME[width]` (`f_directionalHeatFlux[3]` is z);
+    /// `f_NAME[k>=1]` of a scalar and `f_NAME` of a vector are errors.
+    pub fn per_atom_property(
+        &self,
+        id: &str,
+        index: Option<usize>,
+    ) -> Result<(&super::particles::Column, usize), String> {
         let column = self.particles.properties.get(id).ok_or_else(|| {
             format!(
                 "f_{id}: no per-particle property '{id}' exists{}",
                 crate::deck::suggest::did_you_mean(id, self.particles.properties.names())
             )
         })?;
-        let k = index.unwrap_or(0);
-        if k >= column.width {
-            return Err(format!(
-                "f_{id}[{k}]: the property has {} component(s), indexed from 0",
-                column.width
-            ));
+        let w = column.width;
+        match index.unwrap_or(0) {
+            0 if w == 1 => Ok((column, 0)),
+            0 => Err(format!(
+                "f_{id} has {w} components per particle: name one as f_{id}[1] .. f_{id}[{w}]"
+            )),
+            _ if w == 1 => Err(format!(
+                "f_{id} has one value per particle: write f_{id} or f_{id}[0]"
+            )),
+            k if k <= w => Ok((column, k - 1)),
+            k => Err(format!(
+                "f_{id}[{k}]: the property has {w} components, numbered from 1"
+            )),
         }
+    }
+
+    /// Particle i's value of `f_NAME` / `f_NAME[k]` (see [`Self::per_atom_property`]).
+    pub fn fix_per_atom(&self, id: &str, index: Option<usize>, i: usize) -> Result<f64, String> {
+        let (column, k) = self.per_atom_property(id, index)?;
         Ok(column.values[i * column.width + k])
     }
 }

@@ -33,8 +33,9 @@ pub struct PairStyle {
 pub trait RunOutput {
     /// Whether anything is written at this step (thermo or a dump).
     fn due(&self, sim: &Simulation, last: bool) -> bool;
-    /// Writes the outputs due at the current step (`first`: the run's set-up output).
-    fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), String>;
+    /// Writes the outputs due at the current step (`first`: the run's set-up output, also
+    /// given by `run ... pre no`).
+    fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), Diagnostic>;
     /// Reports a warning.
     fn warn(&mut self, warning: Diagnostic);
 }
@@ -128,6 +129,12 @@ impl Simulation {
         if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
         {
             self.setup(out, timings)?;
+        } else {
+            // `pre no` skips the force set-up but not the output set-up (thermo header and
+            // line, dumps due), as in LIGGGHTS.
+            let t = Instant::now();
+            out.write(self, true, false)?;
+            timings.output += t.elapsed();
         }
         self.neighbor_state.builds = 0;
         self.neighbor_state.dangerous = 0;
@@ -155,7 +162,7 @@ impl Simulation {
             let last = k + 1 == options.steps;
             if out.due(self, last) {
                 let t = Instant::now();
-                out.write(self, false, last).map_err(Diagnostic::error)?;
+                out.write(self, false, last)?;
                 timings.output += t.elapsed();
             }
         }
@@ -185,7 +192,7 @@ impl Simulation {
         self.forces(true, timings);
         self.stage(Stages::NONE, true, out);
         let t = Instant::now();
-        out.write(self, true, false).map_err(Diagnostic::error)?;
+        out.write(self, true, false)?;
         timings.output += t.elapsed();
         Ok(())
     }

@@ -1,4 +1,5 @@
 //! Everything wetdem writes: the screen and log streams (here), thermo, dumps and restarts.
 
 pub mod console;
+pub mod dump;
 pub mod thermo;
