@@ -92,6 +92,17 @@ const NOT_YET: &[&str] = &[
     "angmomx",
     "angmomy",
     "angmomz",
+    "p",
+    "rho",
+    "shapex",
+    "shapey",
+    "shapez",
+    "blockiness1",
+    "blockiness2",
+    "quat1",
+    "quat2",
+    "quat3",
+    "quat4",
 ];
 
 /// Where a column's values come from.
