@@ -364,3 +364,44 @@ fn periodic_pbc_matches_liggghts() {
     compare_numbers(case, dir.path(), &tols);
     compare_layout(case, dir.path(), 1e-10);
 }
+
+/// Every file under `dir` (recursively), as paths relative to it, without decks and logs.
+fn outputs(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut pending = vec![dir.to_path_buf()];
+    while let Some(d) = pending.pop() {
+        for entry in std::fs::read_dir(&d).expect("readable folder") {
+            let path = entry.expect("folder entry").path();
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            if path.is_dir() {
+                pending.push(path);
+            } else if !name.starts_with("in.") && !name.starts_with("log.") {
+                found.push(path.strip_prefix(dir).unwrap().to_path_buf());
+            }
+        }
+    }
+    found.sort();
+    found
+}
+
+/// dump_formats: every output format and dump_modify setting wetdem has (custom default and
+/// user formats, `*` files with padding, custom/vtk ASCII and binary with their bounding-box
+/// files, `every v_name` with `first yes`, the schedule across two runs). Tolerance: none,
+/// every file byte for byte (all dumps are sorted by ID).
+#[test]
+fn dump_formats_match_liggghts_byte_for_byte() {
+    let case = "dump_formats";
+    let dir = run_case(case);
+    let expected = outputs(&case_dir(case));
+    assert_eq!(outputs(dir.path()), expected, "{case}: the files written");
+    for file in &expected {
+        let ours = std::fs::read(dir.path().join(file)).unwrap();
+        let theirs = std::fs::read(case_dir(case).join(file)).unwrap();
+        assert!(
+            ours == theirs,
+            "{case}: {} differs from LIGGGHTS's",
+            file.display()
+        );
+    }
+    println!("{case}: {} files byte-identical", expected.len());
+}
