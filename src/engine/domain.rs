@@ -149,18 +149,22 @@ impl Domain {
         })
     }
 
-    /// Shrink-wraps `s` and `m` faces to the extent of the particles (`m` never inside the
-    /// initial box), as LIGGGHTS resets its box each reneighbouring.
+    /// Shrink-wraps `s` and `m` faces to the extent of the particle centres plus a margin
+    /// `small = 1e-4 * (initial box length)` (`m` never inside the initial box), as LIGGGHTS
+    /// resets its box at set-up and each reneighbouring (docs/dev/liggghts-behaviour.md
+    /// section 10): `lo = min - small`, `hi = max + small`.
     pub fn shrink_wrap(&mut self, positions: &[Vec3]) {
         if positions.is_empty() {
             return;
         }
         for d in 0..3 {
-            let min = positions.iter().map(|x| x[d]).fold(f64::INFINITY, f64::min);
+            let small = 1.0e-4 * (self.initial_hi[d] - self.initial_lo[d]);
+            let min = positions.iter().map(|x| x[d]).fold(f64::INFINITY, f64::min) - small;
             let max = positions
                 .iter()
                 .map(|x| x[d])
-                .fold(f64::NEG_INFINITY, f64::max);
+                .fold(f64::NEG_INFINITY, f64::max)
+                + small;
             match self.boundary[d][0] {
                 Boundary::Shrink => self.lo[d] = min,
                 Boundary::ShrinkMin => self.lo[d] = min.min(self.initial_lo[d]),
@@ -194,6 +198,25 @@ mod tests {
         );
         assert!(parse_boundary("pf").is_err());
         assert!(parse_boundary("x").is_err());
+    }
+
+    #[test]
+    fn shrink_wrap_adds_liggghts_margin_of_1e_4_initial_lengths() {
+        // LIGGGHTS 3.8, box 0..0.1, `boundary m s m`, centres y 0.05/0.07, z 0.05/0.2:
+        // dump BOX BOUNDS "0 0.1" / "0.04999 0.07001" / "0 0.20001".
+        let mut d = Domain::new(
+            Vec3::zeros(),
+            Vec3::new(0.1, 0.1, 0.1),
+            [
+                [Boundary::ShrinkMin; 2],
+                [Boundary::Shrink; 2],
+                [Boundary::ShrinkMin; 2],
+            ],
+        );
+        d.shrink_wrap(&[Vec3::new(0.05, 0.05, 0.2), Vec3::new(0.06, 0.07, 0.05)]);
+        assert_eq!((d.lo.x, d.hi.x), (0.0, 0.1));
+        assert_eq!((d.lo.y, d.hi.y), (0.05 - 1e-5, 0.07 + 1e-5));
+        assert_eq!((d.lo.z, d.hi.z), (0.0, 0.2 + 1e-5));
     }
 
     #[test]
