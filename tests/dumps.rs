@@ -297,7 +297,7 @@ fn read_vtk(path: &Path) -> Vtk {
     expect("POINTS");
     let n: usize = words.next().unwrap().parse().unwrap();
     assert_eq!(words.next(), Some("float"));
-    let mut number =
+    let number =
         |words: &mut dyn Iterator<Item = &str>| -> f64 { words.next().unwrap().parse().unwrap() };
     let points = (0..n)
         .map(|_| [number(&mut words), number(&mut words), number(&mut words)])
