@@ -80,14 +80,14 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
         warnings: Vec::new(),
     };
     if s.mode == Mode::Check {
-        let checked = s.sim.check_run(&mut printer);
+        let checked = s.sim.check_run(&mut printer, &s.vars);
         let warnings = std::mem::take(&mut printer.warnings);
         for w in warnings {
             s.warn(w);
         }
         return checked;
     }
-    let result = s.sim.run(RunOptions { steps, pre }, &mut printer);
+    let result = s.sim.run(RunOptions { steps, pre }, &mut printer, &s.vars);
     let warnings = std::mem::take(&mut printer.warnings);
     for w in warnings {
         s.warn(w);

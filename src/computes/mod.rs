@@ -29,6 +29,25 @@ pub trait Compute: Send + Sync {
     fn per_atom(&self, _sim: &Simulation, _column: Option<usize>) -> Option<Vec<f64>> {
         None
     }
+    /// The atom-style variables (names without `v_`) whose per-particle values its global
+    /// values need (compute reduce's `v_NAME` inputs). Such a compute is evaluated through
+    /// [`Compute::global_with`] by callers that can evaluate variables (formulas, thermo).
+    fn variables(&self) -> Vec<String> {
+        Vec::new()
+    }
+    /// Its global scalar (`index` None) or vector element given the per-particle values of
+    /// [`Compute::variables`], in that order.
+    fn global_with(
+        &self,
+        sim: &Simulation,
+        index: Option<usize>,
+        _values: &[Vec<f64>],
+    ) -> Option<f64> {
+        match index {
+            None => self.scalar(sim),
+            Some(i) => self.vector(sim, i),
+        }
+    }
 }
 
 /// What every `compute ID group style` line gives a compute.

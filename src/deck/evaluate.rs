@@ -1,10 +1,12 @@
 //! Equal-style evaluation against the variable table and the engine: the bridge between
 //! the expression language (`expr`) and the simulation state.
 
-use super::expr::{self, Context, TimestepInfo};
+use super::expr::{self, Context, Provider, TimestepInfo};
 use super::numfmt::{format_g, Arg, Printf};
 use super::variables::{Variable, Variables};
+use crate::engine::fix::VariableSource;
 use crate::engine::Simulation;
+use std::collections::HashMap;
 
 /// How deep `v_a` may refer to `v_b` refers to ... before it is called circular.
 const MAX_DEPTH: usize = 64;
@@ -24,6 +26,10 @@ pub struct Evaluator<'a> {
     vars: &'a Variables,
     sim: &'a Simulation,
     depth: usize,
+    /// Per-particle values of computes (`None`: the compute has no such values) by ID and
+    /// column, computed once per evaluator: an atom-style formula asks for them once per
+    /// particle.
+    per_atom: HashMap<(String, Option<usize>), Option<Vec<f64>>>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -33,7 +39,55 @@ impl<'a> Evaluator<'a> {
             vars,
             sim,
             depth: 0,
+            per_atom: HashMap::new(),
         }
+    }
+
+    /// The value of variable `name` for every particle: an atom-style formula parsed once
+    /// and evaluated per particle, any other style evaluated once and repeated.
+    pub fn per_particle(&mut self, name: &str) -> Result<Vec<f64>, String> {
+        let n = self.sim.particles.len();
+        let Some(Variable::Atom(formula)) = self.vars.get(name) else {
+            if self.vars.get(name).is_none() {
+                return Err(format!("variable '{name}' is not defined"));
+            }
+            return Ok(vec![self.variable_value(name)?; n]);
+        };
+        let e = expr::parse(formula).map_err(|e| describe(formula, &e))?;
+        (0..n)
+            .map(|i| {
+                e.eval_atom(self, i)
+                    .map_err(|e| format!("in variable '{name}': {}", describe(formula, &e)))
+            })
+            .collect()
+    }
+
+    /// A compute's global value (`c_ID`, `c_ID[i]`), evaluating first the atom-style
+    /// variables it reads (compute reduce's `v_NAME` inputs).
+    pub fn compute_global(&mut self, id: &str, index: Option<usize>) -> Result<f64, String> {
+        let names = match self.sim.computes.get(id) {
+            Some(c) => c.variables(),
+            None => Vec::new(),
+        };
+        if names.is_empty() {
+            return self.sim.compute_value(id, index);
+        }
+        let values = names
+            .iter()
+            .map(|name| self.per_particle(name))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.sim.compute_value_with(id, index, &values)
+    }
+
+    /// Particle i's value of compute `id`'s per-atom vector (`column` None) or array column
+    /// (1-based), or `None` if the compute has no per-atom values.
+    fn compute_per_atom(&mut self, id: &str, column: Option<usize>, i: usize) -> Option<f64> {
+        let sim = self.sim;
+        let values = self
+            .per_atom
+            .entry((id.to_string(), column))
+            .or_insert_with(|| sim.computes.get(id).and_then(|c| c.per_atom(sim, column)));
+        values.as_ref().map(|v| v[i])
     }
 
     /// Parses and evaluates an equal-style formula.
@@ -142,11 +196,25 @@ impl Context for Evaluator<'_> {
         atom: Option<usize>,
     ) -> Result<f64, String> {
         match atom {
-            None => self.sim.compute_value(id, index),
-            Some(_) => Err(format!(
-                "not supported yet: per-particle values of compute {id}"
-            )),
+            None => self.compute_global(id, index),
+            Some(i) => match self.compute_per_atom(id, index, i) {
+                Some(v) => Ok(v),
+                None => self.compute_global(id, index),
+            },
         }
+    }
+
+    fn array_element(
+        &mut self,
+        provider: Provider,
+        id: &str,
+        i: usize,
+        j: usize,
+    ) -> Option<Result<f64, String>> {
+        if provider != Provider::Compute {
+            return None;
+        }
+        Some(self.sim.compute_atom_value(id, Some(j), i as i64))
     }
 
     fn fix(&mut self, id: &str, index: Option<usize>, atom: Option<usize>) -> Result<f64, String> {
@@ -174,5 +242,18 @@ impl Context for Evaluator<'_> {
 
     fn timestep_info(&mut self) -> TimestepInfo {
         self.sim.timestep_info()
+    }
+}
+
+impl VariableSource for Variables {
+    fn per_particle(&self, sim: &Simulation, name: &str) -> Result<Vec<f64>, String> {
+        Evaluator::new(self, sim).per_particle(name)
+    }
+
+    fn check(&self, name: &str) -> Result<(), String> {
+        match self.get(name) {
+            Some(_) => Ok(()),
+            None => Err(format!("variable '{name}' is not defined")),
+        }
     }
 }

@@ -5,6 +5,8 @@
 use super::domain::Domain;
 use super::global_properties::GlobalProperties;
 use super::particles::Particles;
+use super::Simulation;
+use crate::contact::ForceField;
 use crate::deck::diagnostic::Diagnostic;
 
 /// The stages of a time step a fix can act in, as a bit set.
@@ -22,6 +24,12 @@ impl Stages {
     pub const FINAL_INTEGRATE: Stages = Stages(4);
     /// After the step is complete: checks, transport, output-side bookkeeping.
     pub const END_OF_STEP: Stages = Stages(8);
+    /// Right after the first half of velocity Verlet, before the neighbour check: fixes that
+    /// move particles directly (reflecting walls).
+    pub const POST_INTEGRATE: Stages = Stages(16);
+    /// After the forces are cleared and before the pair forces: fixes that change the
+    /// particles the forces are computed for (diameters). Also called in run set-up.
+    pub const PRE_FORCE: Stages = Stages(32);
 
     /// Whether `other`'s stages are all included.
     pub fn contains(self, other: Stages) -> bool {
@@ -57,8 +65,25 @@ pub struct StepContext<'a> {
     /// The neighbour cutoff (largest contact distance plus skin, length): walls skip
     /// particles farther away than this.
     pub cut_neigh_max: f64,
-    /// Warnings raised during the step, reported by the run loop.
+    /// The neighbour skin (length).
+    pub skin: f64,
+    /// The pair style's contact model, once a run has built it.
+    pub pair: Option<&'a dyn ForceField>,
+    /// Diagnostics raised during the step, reported by the run loop after the stage: warnings
+    /// are printed, an error stops the run.
     pub warnings: &'a mut Vec<Diagnostic>,
+}
+
+/// Evaluates the deck variables that fixes take as `v_NAME` arguments. The simulation does
+/// not own the variables (the session does), so the session lends the run loop this view.
+pub trait VariableSource {
+    /// The value of variable `name` for every particle, in particle order: an atom-style
+    /// formula evaluated per particle, any other style's value repeated.
+    fn per_particle(&self, sim: &Simulation, name: &str) -> Result<Vec<f64>, String>;
+
+    /// Whether `name` is defined with a style that gives numbers (what `--check` can verify
+    /// without evaluating).
+    fn check(&self, name: &str) -> Result<(), String>;
 }
 
 /// A fix: something that acts on particles at stages of each step, or holds data.
@@ -86,6 +111,23 @@ pub trait Fix: Send {
 
     /// First half of the step (velocity Verlet: half kick and drift).
     fn initial_integrate(&mut self, _ctx: &mut StepContext) {}
+
+    /// After every fix's `initial_integrate`, before the neighbour check.
+    fn post_integrate(&mut self, _ctx: &mut StepContext) {}
+
+    /// The deck variables (names without `v_`) the fix reads at this step (`setup`: in run
+    /// set-up). The run loop evaluates them, after the forces are cleared, and passes their
+    /// per-particle values to [`Fix::set_variables`] just before [`Fix::pre_force`]; only
+    /// fixes with the [`Stages::PRE_FORCE`] stage are asked.
+    fn variables_due(&self, _step: i64, _setup: bool) -> Vec<String> {
+        Vec::new()
+    }
+
+    /// The per-particle values of the variables [`Fix::variables_due`] named, in that order.
+    fn set_variables(&mut self, _values: Vec<Vec<f64>>) {}
+
+    /// Before the pair forces, with the forces cleared (also in run set-up, `ctx.setup`).
+    fn pre_force(&mut self, _ctx: &mut StepContext) {}
 
     /// After the pair forces.
     fn post_force(&mut self, _ctx: &mut StepContext) {}

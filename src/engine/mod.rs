@@ -10,6 +10,7 @@ pub mod neighbor;
 pub mod particles;
 pub mod query;
 pub mod run;
+pub mod stability;
 
 use crate::computes::Compute;
 use crate::deck::expr::TimestepInfo;

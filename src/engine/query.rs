@@ -185,24 +185,77 @@ impl Simulation {
         }
     }
 
-    /// `c_ID` (index None) or `c_ID[i]`.
+    /// `c_ID` (index None) or `c_ID[i]`: the global scalar or vector element, or else (with
+    /// an index) the per-atom value of the particle with ID i, as LIGGGHTS reads `c_ID[i]`
+    /// of a per-atom compute.
     pub fn compute_value(&self, id: &str, index: Option<usize>) -> Result<f64, String> {
-        let compute = self.computes.get(id).ok_or_else(|| {
+        let compute = self.find_compute(id)?;
+        if !compute.variables().is_empty() {
+            return Err(format!(
+                "compute {id} ({}) reads atom-style variables; only formulas and thermo output \
+                 can evaluate it",
+                compute.style()
+            ));
+        }
+        self.compute_value_with(id, index, &[])
+    }
+
+    /// [`Self::compute_value`] for a compute that reads atom-style variables, given their
+    /// per-particle values.
+    pub fn compute_value_with(
+        &self,
+        id: &str,
+        index: Option<usize>,
+        values: &[Vec<f64>],
+    ) -> Result<f64, String> {
+        let compute = self.find_compute(id)?;
+        if let Some(v) = compute.global_with(self, index, values) {
+            return Ok(v);
+        }
+        match index {
+            None => Err(format!(
+                "compute {id} ({}) has no global scalar",
+                compute.style()
+            )),
+            Some(i) => self.compute_atom_value(id, None, i as i64).map_err(|_| {
+                format!(
+                    "compute {id} ({}) has no global vector element {i} and no per-atom value \
+                     for atom ID {i}",
+                    compute.style()
+                )
+            }),
+        }
+    }
+
+    /// `c_ID[I]` / `c_ID[I][J]` of a per-atom compute: the value (column J, 1-based) of the
+    /// particle with atom ID I.
+    pub fn compute_atom_value(
+        &self,
+        id: &str,
+        column: Option<usize>,
+        atom_id: i64,
+    ) -> Result<f64, String> {
+        let compute = self.find_compute(id)?;
+        let values = compute.per_atom(self, column).ok_or_else(|| match column {
+            Some(j) => format!(
+                "compute {id} ({}) has no per-atom column {j}",
+                compute.style()
+            ),
+            None => format!("compute {id} ({}) has no per-atom vector", compute.style()),
+        })?;
+        let i = self
+            .particles
+            .index_of(atom_id)
+            .ok_or_else(|| format!("c_{id}[{atom_id}]: there is no particle with ID {atom_id}"))?;
+        Ok(values[i])
+    }
+
+    fn find_compute(&self, id: &str) -> Result<&dyn crate::computes::Compute, String> {
+        self.computes.get(id).map(|c| c.as_ref()).ok_or_else(|| {
             format!(
                 "compute ID '{id}' does not exist{}",
                 crate::deck::suggest::did_you_mean(id, self.computes.keys().map(String::as_str))
             )
-        })?;
-        let value = match index {
-            None => compute.scalar(self),
-            Some(i) => compute.vector(self, i),
-        };
-        value.ok_or_else(|| match index {
-            None => format!("compute {id} ({}) has no global scalar", compute.style()),
-            Some(i) => format!(
-                "compute {id} ({}) has no global vector element {i}",
-                compute.style()
-            ),
         })
     }
 

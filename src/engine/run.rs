@@ -1,19 +1,27 @@
 //! The run loop (LIGGGHTS `run` with the Verlet integrator, docs/dev/liggghts-behaviour.md
 //! section 7): set-up, then per step
-//! 1. step += 1, fixes' initial_integrate (half kick + drift);
+//! 1. step += 1, fixes' initial_integrate (half kick + drift), then post_integrate
+//!    (reflecting walls);
 //! 2. neighbour check; on rebuild: periodic wrap, lost particles, shrink-wrap, new pair list;
-//! 3. forces cleared, pair forces, fixes' post_force (gravity, walls) in definition order;
+//! 3. forces cleared, fixes' pre_force (each fix's deck variables evaluated just before it,
+//!    see [`VariableSource`]), pair forces, fixes' post_force (gravity, walls) in definition
+//!    order;
 //! 4. fixes' final_integrate (half kick), end_of_step;
 //! 5. output when due.
 //!
-//! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats.
+//! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
+//! current velocities and no history update, and warns about a timestep that is large for
+//! the contact stiffness and about large initial overlaps ([`super::stability`]).
+//!
+//! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats;
+//! variables go through [`VariableSource`], so it knows nothing of the deck language.
 
 use super::domain::Boundary;
-use super::fix::{Stages, StepContext};
+use super::fix::{Stages, StepContext, VariableSource};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
-use crate::deck::diagnostic::Diagnostic;
+use crate::deck::diagnostic::{Diagnostic, Severity};
 use std::time::{Duration, Instant};
 
 /// `pair_style gran ...`: the model line, and once a run has set it up, its force field and
@@ -88,18 +96,20 @@ pub struct RunSummary {
 }
 
 impl Simulation {
-    /// Runs `options.steps` steps, reporting output through `out`.
+    /// Runs `options.steps` steps, reporting output through `out`; fixes with `v_NAME`
+    /// arguments get their values from `vars`.
     pub fn run(
         &mut self,
         options: RunOptions,
         out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
     ) -> Result<RunSummary, Diagnostic> {
         let started = Instant::now();
         let mut timings = Timings::default();
         self.run_first_step = self.step;
         self.run_last_step = self.step + options.steps as i64;
         self.in_run = true;
-        let result = self.run_inner(options, out, &mut timings);
+        let result = self.run_inner(options, out, vars, &mut timings);
         self.in_run = false;
         timings.total = started.elapsed();
         result?;
@@ -120,6 +130,7 @@ impl Simulation {
         &mut self,
         options: RunOptions,
         out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
         timings: &mut Timings,
     ) -> Result<(), Diagnostic> {
         if self.domain.is_none() {
@@ -127,13 +138,14 @@ impl Simulation {
         }
         if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
         {
-            self.setup(out, timings)?;
+            self.setup(out, vars, timings)?;
         }
         self.neighbor_state.builds = 0;
         self.neighbor_state.dangerous = 0;
         for k in 0..options.steps {
             self.step += 1;
-            self.stage(Stages::INITIAL_INTEGRATE, false, out);
+            self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
+            self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
             let t = Instant::now();
             match self.neighbor_state.check(&self.neighbor, &self.particles) {
                 Check::Keep => {}
@@ -148,10 +160,10 @@ impl Simulation {
                 }
             }
             timings.neigh += t.elapsed();
-            self.forces(false, timings);
-            self.stage(Stages::POST_FORCE, false, out);
-            self.stage(Stages::FINAL_INTEGRATE, false, out);
-            self.stage(Stages::END_OF_STEP, false, out);
+            self.forces(false, out, vars, timings)?;
+            self.stage(Stages::POST_FORCE, false, out, vars)?;
+            self.stage(Stages::FINAL_INTEGRATE, false, out, vars)?;
+            self.stage(Stages::END_OF_STEP, false, out, vars)?;
             let last = k + 1 == options.steps;
             if out.due(self, last) {
                 let t = Instant::now();
@@ -167,23 +179,42 @@ impl Simulation {
     }
 
     /// What `--check` does for `run`: everything the set-up would check (the box, the pair
-    /// model and its material properties, every fix's initialisation), without stepping.
-    pub fn check_run(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+    /// model and its material properties, every fix's initialisation, that the variables
+    /// fixes read are defined), without stepping.
+    pub fn check_run(
+        &mut self,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+    ) -> Result<(), Diagnostic> {
         if self.domain.is_none() {
             return Err(Diagnostic::error("run needs the box").hint("create it with create_box"));
         }
-        self.prepare(out)
+        self.prepare(out)?;
+        for fix in &self.fixes {
+            for name in fix.variables_due(self.step, true) {
+                vars.check(&name).map_err(|m| fix_error(fix.as_ref(), &m))?;
+            }
+        }
+        Ok(())
     }
 
-    /// Run set-up: [`Self::prepare`], neighbour build, forces with the current velocities
-    /// and no history update, set-up output.
-    fn setup(&mut self, out: &mut dyn RunOutput, timings: &mut Timings) -> Result<(), Diagnostic> {
+    /// Run set-up: [`Self::prepare`], neighbour build, the stability warnings, forces with
+    /// the current velocities and no history update, set-up output.
+    fn setup(
+        &mut self,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+        timings: &mut Timings,
+    ) -> Result<(), Diagnostic> {
         self.prepare(out)?;
         let t = Instant::now();
         self.reneighbor(out)?;
         timings.neigh += t.elapsed();
-        self.forces(true, timings);
-        self.stage(Stages::NONE, true, out);
+        for warning in self.stability_warnings() {
+            out.warn(warning);
+        }
+        self.forces(true, out, vars, timings)?;
+        self.stage(Stages::NONE, true, out, vars)?;
         let t = Instant::now();
         out.write(self, true, false).map_err(Diagnostic::error)?;
         timings.output += t.elapsed();
@@ -216,6 +247,7 @@ impl Simulation {
         let mut failure = None;
         {
             let domain = self.domain.as_ref().expect("checked by run");
+            let pair = self.pair.as_ref().and_then(|p| p.field.as_deref());
             for fix in &mut self.fixes {
                 let mut ctx = StepContext {
                     particles: &mut self.particles,
@@ -227,14 +259,12 @@ impl Simulation {
                     setup: true,
                     units_si: si,
                     cut_neigh_max: cut,
+                    skin: self.neighbor.skin,
+                    pair,
                     warnings: &mut warnings,
                 };
                 if let Err(m) = fix.init(&mut ctx) {
-                    failure = Some(Diagnostic::error(format!(
-                        "fix {} ({}): {m}",
-                        fix.id(),
-                        fix.style()
-                    )));
+                    failure = Some(fix_error(fix.as_ref(), &m));
                     break;
                 }
             }
@@ -319,14 +349,21 @@ impl Simulation {
         Ok(())
     }
 
-    /// Clears forces and torques and adds the pair forces.
-    fn forces(&mut self, setup: bool, timings: &mut Timings) {
+    /// Clears forces and torques, lets the pre-force fixes act, and adds the pair forces.
+    fn forces(
+        &mut self,
+        setup: bool,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+        timings: &mut Timings,
+    ) -> Result<(), Diagnostic> {
         for f in &mut self.particles.f {
             *f = super::particles::Vec3::zeros();
         }
         for t in &mut self.particles.torque {
             *t = super::particles::Vec3::zeros();
         }
+        self.stage(Stages::PRE_FORCE, setup, out, vars)?;
         let t = Instant::now();
         let domain = self.domain.as_ref().expect("checked by run");
         if let Some(PairStyle {
@@ -338,21 +375,33 @@ impl Simulation {
             field.compute_pairs(&mut self.particles, list, domain, self.dt, !setup);
         }
         timings.pair += t.elapsed();
+        Ok(())
     }
 
-    /// Calls every fix that acts in `stage`, in definition order; in set-up, every fix's
-    /// `setup` instead.
-    fn stage(&mut self, stage: Stages, setup: bool, out: &mut dyn RunOutput) {
+    /// Calls every fix that acts in `stage`, in definition order; `Stages::NONE` in set-up
+    /// calls every fix's `setup` instead. Before a fix's `pre_force` the variables it reads
+    /// are evaluated. Warnings the fixes raise are reported; an error stops the run.
+    fn stage(
+        &mut self,
+        stage: Stages,
+        setup: bool,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+    ) -> Result<(), Diagnostic> {
         let cut = self.cut_neigh_max();
-        let domain = self.domain.as_ref().expect("checked by run");
         let mut warnings = Vec::new();
-        for fix in &mut self.fixes {
-            if !setup && !fix.stages().contains(stage) {
+        for k in 0..self.fixes.len() {
+            let all = setup && stage == Stages::NONE;
+            if !all && !self.fixes[k].stages().contains(stage) {
                 continue;
             }
+            if stage == Stages::PRE_FORCE {
+                self.evaluate_variables(k, setup, vars)?;
+            }
+            let fix = &mut self.fixes[k];
             let mut ctx = StepContext {
                 particles: &mut self.particles,
-                domain,
+                domain: self.domain.as_ref().expect("checked by run"),
                 properties: &self.global_properties,
                 ntypes: self.ntypes,
                 dt: self.dt,
@@ -360,14 +409,18 @@ impl Simulation {
                 setup,
                 units_si: self.units == super::Units::Si,
                 cut_neigh_max: cut,
+                skin: self.neighbor.skin,
+                pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
                 warnings: &mut warnings,
             };
-            if setup {
+            if all {
                 fix.setup(&mut ctx);
-                continue;
-            }
-            if stage == Stages::INITIAL_INTEGRATE {
+            } else if stage == Stages::INITIAL_INTEGRATE {
                 fix.initial_integrate(&mut ctx);
+            } else if stage == Stages::POST_INTEGRATE {
+                fix.post_integrate(&mut ctx);
+            } else if stage == Stages::PRE_FORCE {
+                fix.pre_force(&mut ctx);
             } else if stage == Stages::POST_FORCE {
                 fix.post_force(&mut ctx);
             } else if stage == Stages::FINAL_INTEGRATE {
@@ -377,8 +430,32 @@ impl Simulation {
             }
         }
         for w in warnings {
+            if w.severity == Severity::Error {
+                return Err(w);
+            }
             out.warn(w);
         }
+        Ok(())
+    }
+
+    /// Evaluates the variables fix `k` reads at this step and hands it their values.
+    fn evaluate_variables(
+        &mut self,
+        k: usize,
+        setup: bool,
+        vars: &dyn VariableSource,
+    ) -> Result<(), Diagnostic> {
+        let names = self.fixes[k].variables_due(self.step, setup);
+        if names.is_empty() {
+            return Ok(());
+        }
+        let values = names
+            .iter()
+            .map(|name| vars.per_particle(self, name))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|m| fix_error(self.fixes[k].as_ref(), &m))?;
+        self.fixes[k].set_variables(values);
+        Ok(())
     }
 
     /// Removes particles (keep[i] false), keeping fixes' per-particle state aligned; the pair
@@ -390,4 +467,9 @@ impl Simulation {
             fix.reorder(&order);
         }
     }
+}
+
+/// An error a fix reported, naming the fix.
+fn fix_error(fix: &dyn super::fix::Fix, message: &str) -> Diagnostic {
+    Diagnostic::error(format!("fix {} ({}): {message}", fix.id(), fix.style()))
 }

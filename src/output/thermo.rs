@@ -170,7 +170,7 @@ impl Thermo {
                 Source::Keyword(k) => sim
                     .thermo_keyword(k)
                     .unwrap_or_else(|| Err(format!("unknown thermo keyword '{k}'")))?,
-                Source::Compute(id, i) => sim.compute_value(id, *i)?,
+                Source::Compute(id, i) => Evaluator::new(vars, sim).compute_global(id, *i)?,
                 Source::Fix(id, i) => sim.fix_value(id, *i)?,
                 Source::Variable(name) => Evaluator::new(vars, sim).variable_value(name)?,
             };
