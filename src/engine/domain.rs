@@ -121,6 +121,17 @@ impl Domain {
         delta
     }
 
+    /// The position `x` of a particle with image counters `image`, unwrapped across periodic
+    /// boundaries: `x + image * L` per dimension.
+    pub fn unwrap(&self, x: &Vec3, image: &[i32; 3]) -> Vec3 {
+        let l = self.lengths();
+        Vec3::new(
+            x.x + image[0] as f64 * l.x,
+            x.y + image[1] as f64 * l.y,
+            x.z + image[2] as f64 * l.z,
+        )
+    }
+
     /// Wraps a position into the box across periodic dimensions, counting image crossings.
     pub fn wrap(&self, x: &mut Vec3, image: &mut [i32; 3]) {
         let l = self.lengths();

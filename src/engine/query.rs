@@ -61,16 +61,7 @@ impl Simulation {
     fn unwrapped(&self, i: usize) -> Vec3 {
         let p = &self.particles;
         match &self.domain {
-            Some(d) => {
-                let l = d.lengths();
-                let img = p.image[i];
-                p.x[i]
-                    + Vec3::new(
-                        img[0] as f64 * l.x,
-                        img[1] as f64 * l.y,
-                        img[2] as f64 * l.z,
-                    )
-            }
+            Some(d) => d.unwrap(&p.x[i], &p.image[i]),
             None => p.x[i],
         }
     }

@@ -1,14 +1,19 @@
 //! Fix styles: one file per style, registered by name in [`registry`].
 
+pub mod addforce;
+pub mod freeze;
 pub mod gravity;
 pub mod nve_sphere;
 pub mod property_global;
+pub mod setforce;
+pub mod viscous;
 pub mod wall_gran;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::Fix;
 use crate::engine::Simulation;
+use crate::regions::{Region, RegionContext};
 use crate::registry::{liggghts_names, Registry};
 
 /// The part of a `fix ID group style` line every fix shares.
@@ -29,13 +34,29 @@ pub type FixCtor = fn(&mut Simulation, &FixHeader, Args) -> DeckResult<Box<dyn F
 /// The table of fix styles.
 pub fn registry() -> Registry<FixCtor> {
     let mut r: Registry<FixCtor> = Registry::new("fix style", "fix", liggghts_names::FIXES);
-    r.add("gravity", gravity::USAGE, gravity::new)
+    r.add("addforce", addforce::USAGE, addforce::new)
+        .add("freeze", freeze::USAGE, freeze::new)
+        .add("gravity", gravity::USAGE, gravity::new)
         .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)
         .add(
             "property/global",
             property_global::USAGE,
             property_global::new,
         )
+        .add("setforce", setforce::USAGE, setforce::new)
+        .add("viscous", viscous::USAGE, viscous::new)
         .add("wall/gran", wall_gran::USAGE, wall_gran::new);
     r
+}
+
+/// The optional trailing `region REGION-ID` of a fix (words from `i` on): a copy of the
+/// region as defined now, or `None` if the words end at `i`.
+pub fn region_keyword(sim: &Simulation, a: Args, i: usize) -> DeckResult<Option<Box<dyn Region>>> {
+    if i >= a.len() {
+        return Ok(None);
+    }
+    a.choice(i, "keyword", &["region"])?;
+    a.expect_count(i + 2, i + 2)?;
+    let ctx = RegionContext::new(None, None, &sim.regions);
+    Ok(Some(ctx.region(&a.words[i + 1])?.clone_box()))
 }

@@ -47,7 +47,6 @@ pub const COMMANDS: &[&str] = &[
 /// Fix styles.
 pub const FIXES: &[&str] = &[
     "adapt",
-    "addforce",
     "ave/atom",
     "ave/correlate",
     "ave/euler",
@@ -87,7 +86,6 @@ pub const FIXES: &[&str] = &[
     "enforce2d",
     "external",
     "fiber/spring/simple",
-    "freeze",
     "heat/gran",
     "heat/gran/conduction",
     "insert/pack",
@@ -143,7 +141,6 @@ pub const FIXES: &[&str] = &[
     "rigid/nve",
     "rigid/nvt",
     "rigid/small",
-    "setforce",
     "sph/density/continuity",
     "sph/density/corr",
     "sph/density/summation",
@@ -154,7 +151,6 @@ pub const FIXES: &[&str] = &[
     "store/force",
     "store/state",
     "transportequation/scalar",
-    "viscous",
     "wall/gran/hertz/history",
     "wall/reflect",
     "wall/region",
