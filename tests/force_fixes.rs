@@ -117,8 +117,16 @@ fn setforce_addforce_and_viscous_move_particles_as_the_forces_say() {
         let vz = -g / k + (0.3 + g / k) * (-k * time).exp();
         close(t.at(step, "vz3"), vz, 1e-4);
         let steps = step as usize;
-        close(t.at(step, "vx3"), verlet_drag(0.1, 0.01, 0.0, m, steps), 1e-13);
-        close(t.at(step, "vz3"), verlet_drag(0.3, 0.01, -m * g, m, steps), 1e-13);
+        close(
+            t.at(step, "vx3"),
+            verlet_drag(0.1, 0.01, 0.0, m, steps),
+            1e-13,
+        );
+        close(
+            t.at(step, "vz3"),
+            verlet_drag(0.3, 0.01, -m * g, m, steps),
+            1e-13,
+        );
     }
     // The vectors: force before the fix acted (gravity only), addforce's energy -sum(x.F).
     close(t.at(0, "sf[3]"), -m * g, 1e-15);
@@ -166,8 +174,16 @@ run 1000
     let run = common::deck(&deck, &[]);
     assert_eq!(run.status, 0, "{}", run.stderr);
     let t = &tables(&run.stdout)[0];
-    close(t.at(1000, "v1"), verlet_drag(0.1, 0.01, 0.0, mass(), 1000), 1e-8);
-    close(t.at(1000, "v2"), verlet_drag(0.1, 0.03, 0.0, mass(), 1000), 1e-8);
+    close(
+        t.at(1000, "v1"),
+        verlet_drag(0.1, 0.01, 0.0, mass(), 1000),
+        1e-8,
+    );
+    close(
+        t.at(1000, "v2"),
+        verlet_drag(0.1, 0.03, 0.0, mass(), 1000),
+        1e-8,
+    );
 }
 
 #[test]

@@ -3,11 +3,13 @@
 pub mod addforce;
 pub mod freeze;
 pub mod gravity;
+pub mod nve_limit;
 pub mod nve_sphere;
 pub mod property_global;
 pub mod setforce;
 pub mod viscous;
 pub mod wall_gran;
+pub mod wall_reflect;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -37,6 +39,7 @@ pub fn registry() -> Registry<FixCtor> {
     r.add("addforce", addforce::USAGE, addforce::new)
         .add("freeze", freeze::USAGE, freeze::new)
         .add("gravity", gravity::USAGE, gravity::new)
+        .add("nve/limit", nve_limit::USAGE, nve_limit::new)
         .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)
         .add(
             "property/global",
@@ -45,7 +48,8 @@ pub fn registry() -> Registry<FixCtor> {
         )
         .add("setforce", setforce::USAGE, setforce::new)
         .add("viscous", viscous::USAGE, viscous::new)
-        .add("wall/gran", wall_gran::USAGE, wall_gran::new);
+        .add("wall/gran", wall_gran::USAGE, wall_gran::new)
+        .add("wall/reflect", wall_reflect::USAGE, wall_reflect::new);
     r
 }
 
