@@ -1,6 +1,7 @@
 //! Fix styles: one file per style, registered by name in [`registry`].
 
 pub mod addforce;
+pub mod check_timestep_gran;
 pub mod freeze;
 pub mod gravity;
 pub mod nve_limit;
@@ -37,6 +38,11 @@ pub type FixCtor = fn(&mut Simulation, &FixHeader, Args) -> DeckResult<Box<dyn F
 pub fn registry() -> Registry<FixCtor> {
     let mut r: Registry<FixCtor> = Registry::new("fix style", "fix", liggghts_names::FIXES);
     r.add("addforce", addforce::USAGE, addforce::new)
+        .add(
+            "check/timestep/gran",
+            check_timestep_gran::USAGE,
+            check_timestep_gran::new,
+        )
         .add("freeze", freeze::USAGE, freeze::new)
         .add("gravity", gravity::USAGE, gravity::new)
         .add("nve/limit", nve_limit::USAGE, nve_limit::new)

@@ -59,7 +59,6 @@ pub const FIXES: &[&str] = &[
     "bond/create",
     "box/relax",
     "buoyancy",
-    "check/timestep/gran",
     "check/timestep/sph",
     "concave",
     "contacthistory",
