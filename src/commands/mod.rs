@@ -2,6 +2,8 @@
 
 pub mod accepted;
 pub mod atoms;
+pub mod delete_atoms;
+pub mod displace_atoms;
 pub mod group;
 pub mod modify;
 pub mod neighbor;
@@ -50,6 +52,8 @@ pub fn registry() -> Registry<CommandFn> {
         .add("create_atoms", "create_atoms TYPE single X Y Z | box | region REGION-ID [units box|lattice]", atoms::create_atoms)
         .add("set", "set atom|type|group|region ID KEYWORD VALUE ...", atoms::set)
         .add("velocity", "velocity GROUP set VX VY VZ | zero linear | ramp VDIM VLO VHI DIM CLO CHI [units box|lattice] [sum yes|no]", atoms::velocity)
+        .add("delete_atoms", "delete_atoms group G | region R | overlap CUTOFF G1 G2 [compress yes|no] [mol yes|no]", delete_atoms::delete_atoms)
+        .add("displace_atoms", "displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI [units box|lattice]", displace_atoms::displace_atoms)
         .add("group", "group ID region R | type T... | id I... | subtract G1 G2... | union G... | intersect G... | delete | clear", group::group)
         .add("fix", "fix ID GROUP STYLE ARGS...", modify::fix)
         .add("unfix", "unfix ID", modify::unfix)

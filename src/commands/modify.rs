@@ -95,7 +95,7 @@ pub fn compute(s: &mut Session, a: Args) -> DeckResult<()> {
         id: id.text.clone(),
         group_bit: s.group_bit(group)?,
     };
-    let made = (entry.make)(&header, a.rest(3)).map_err(|d| d.or_expected(entry.usage))?;
+    let made = (entry.make)(&s.sim, &header, a.rest(3)).map_err(|d| d.or_expected(entry.usage))?;
     s.sim.computes.insert(id.text.clone(), made);
     Ok(())
 }

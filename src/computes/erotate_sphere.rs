@@ -17,7 +17,7 @@ pub struct ErotateSphere {
 }
 
 /// Parses the compute.
-pub fn new(h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn Compute>> {
+pub fn new(_: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn Compute>> {
     a.expect_count(0, 0)?;
     Ok(Box::new(ErotateSphere {
         id: h.id.clone(),

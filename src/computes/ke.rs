@@ -16,7 +16,7 @@ pub struct Ke {
 }
 
 /// Parses the compute.
-pub fn new(h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn Compute>> {
+pub fn new(_: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn Compute>> {
     a.expect_count(0, 0)?;
     Ok(Box::new(Ke {
         id: h.id.clone(),

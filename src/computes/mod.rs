@@ -1,8 +1,14 @@
 //! Compute styles: one file per style, registered by name in [`registry`]. A compute turns
 //! the current state into numbers for thermo output, variables and dumps.
 
+pub mod com;
+pub mod contact_atom;
 pub mod erotate_sphere;
+pub mod erotate_sphere_atom;
 pub mod ke;
+pub mod ke_atom;
+pub mod property_atom;
+pub mod reduce;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -27,6 +33,11 @@ pub trait Compute: Send + Sync {
     /// value per particle, in particle order, for column `k` (1-based; None for a compute
     /// with a single per-particle value), if it produces per-particle data.
     fn per_atom(&self, _sim: &Simulation, _column: Option<usize>) -> Option<Vec<f64>> {
+        None
+    }
+    /// The shape of its per-particle output: `None` if it has none, `Some(0)` for one value
+    /// per particle (`c_ID`), `Some(n)` for an array of n columns (`c_ID[1]` .. `c_ID[n]`).
+    fn per_atom_columns(&self) -> Option<usize> {
         None
     }
     /// The atom-style variables (names without `v_`) whose per-particle values its global
@@ -59,14 +70,25 @@ pub struct ComputeHeader {
     pub group_bit: u32,
 }
 
-/// Builds a compute from its header and the words after the style name.
-pub type ComputeCtor = fn(&ComputeHeader, Args) -> DeckResult<Box<dyn Compute>>;
+/// Builds a compute from its header and the words after the style name; the simulation is
+/// there to check what the compute refers to (other computes, per-particle properties).
+pub type ComputeCtor = fn(&Simulation, &ComputeHeader, Args) -> DeckResult<Box<dyn Compute>>;
 
 /// The table of compute styles.
 pub fn registry() -> Registry<ComputeCtor> {
     let mut r: Registry<ComputeCtor> =
         Registry::new("compute style", "compute", liggghts_names::COMPUTES);
-    r.add("erotate/sphere", erotate_sphere::USAGE, erotate_sphere::new)
-        .add("ke", ke::USAGE, ke::new);
+    r.add("com", com::USAGE, com::new)
+        .add("contact/atom", contact_atom::USAGE, contact_atom::new)
+        .add("erotate/sphere", erotate_sphere::USAGE, erotate_sphere::new)
+        .add(
+            "erotate/sphere/atom",
+            erotate_sphere_atom::USAGE,
+            erotate_sphere_atom::new,
+        )
+        .add("ke", ke::USAGE, ke::new)
+        .add("ke/atom", ke_atom::USAGE, ke_atom::new)
+        .add("property/atom", property_atom::USAGE, property_atom::new)
+        .add("reduce", reduce::USAGE, reduce::new);
     r
 }

@@ -26,10 +26,10 @@ impl Stages {
     pub const END_OF_STEP: Stages = Stages(8);
     /// Right after the first half of velocity Verlet, before the neighbour check: fixes that
     /// move particles directly (reflecting walls).
-    pub const POST_INTEGRATE: Stages = Stages(16);
+    pub const POST_INTEGRATE: Stages = Stages(32);
     /// After the forces are cleared and before the pair forces: fixes that change the
     /// particles the forces are computed for (diameters). Also called in run set-up.
-    pub const PRE_FORCE: Stages = Stages(32);
+    pub const PRE_FORCE: Stages = Stages(64);
 
     /// Whether `other`'s stages are all included.
     pub fn contains(self, other: Stages) -> bool {

@@ -99,6 +99,18 @@ impl NeighborState {
         self.x_hold.len() != p.len()
     }
 
+    /// Whether a list built at the last build still holds every pair that can touch now:
+    /// the same particles, none moved more than half the skin since (`displace_atoms` and
+    /// commands between runs may move them arbitrarily).
+    pub fn covers(&self, settings: &NeighborSettings, p: &Particles) -> bool {
+        let limit = 0.25 * settings.skin * settings.skin;
+        !self.is_stale(p)
+            && p.x
+                .iter()
+                .zip(&self.x_hold)
+                .all(|(x, hold)| (x - hold).norm_squared() <= limit)
+    }
+
     /// Called once per step after the first half of integration: decides whether to rebuild.
     /// The displacement test also catches non-finite positions.
     pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {

@@ -210,13 +210,22 @@ impl Particles {
         self.index_of_id = self.id.iter().enumerate().map(|(i, &id)| (id, i)).collect();
     }
 
+    /// Gives the particles the IDs 1..N in their current order (`delete_atoms compress`).
+    pub fn renumber(&mut self) {
+        for (k, id) in self.id.iter_mut().enumerate() {
+            *id = k as i64 + 1;
+        }
+        self.index_of_id = self.id.iter().enumerate().map(|(i, &id)| (id, i)).collect();
+    }
+
     /// Kinetic energy of translation of the particles in `group_bit`:
-    /// `1/2 * sum(m |v|^2)`, summed first and halved last as LIGGGHTS's compute ke does.
+    /// `1/2 * sum(m |v|^2)`, summed from +0.0 first and halved last as LIGGGHTS's compute ke
+    /// does (so an empty group gives 0, not -0).
     pub fn translational_energy(&self, group_bit: u32) -> f64 {
         let sum: f64 = (0..self.len())
             .filter(|&i| self.mask[i] & group_bit != 0)
             .map(|i| self.mass[i] * self.v[i].norm_squared())
-            .sum();
+            .fold(0.0, |a, b| a + b);
         0.5 * sum
     }
 
@@ -230,7 +239,7 @@ impl Particles {
                 let w = self.omega[i];
                 (w.x * w.x + w.y * w.y + w.z * w.z) * self.radius[i] * self.radius[i] * self.mass[i]
             })
-            .sum();
+            .fold(0.0, |a, b| a + b);
         0.5 * SPHERE_INERTIA * sum
     }
 }

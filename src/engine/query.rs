@@ -109,7 +109,7 @@ impl Simulation {
                 other => Err(format!("{name}(): expected x, y or z, found {other:?}")),
             }
         };
-        let mass: f64 = members.iter().map(|&i| p.mass[i]).sum();
+        let mass = members.iter().fold(0.0, |a, &i| a + p.mass[i]);
         let weighted = |f: &dyn Fn(usize) -> f64| -> f64 {
             if mass > 0.0 {
                 members.iter().map(|&i| p.mass[i] * f(i)).sum::<f64>() / mass
@@ -130,7 +130,7 @@ impl Simulation {
             }
             "fcm" => {
                 let d = dim(args.get(1))?;
-                Ok(members.iter().map(|&i| p.f[i][d]).sum())
+                Ok(members.iter().fold(0.0, |a, &i| a + p.f[i][d]))
             }
             "bound" => {
                 let which = args.get(1).copied().unwrap_or("");
@@ -155,10 +155,9 @@ impl Simulation {
                 })
             }
             "ke" => {
-                let sum: f64 = members
+                let sum = members
                     .iter()
-                    .map(|&i| p.mass[i] * p.v[i].norm_squared())
-                    .sum();
+                    .fold(0.0, |a, &i| a + p.mass[i] * p.v[i].norm_squared());
                 Ok(0.5 * sum)
             }
             "gyration" => {

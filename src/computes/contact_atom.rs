@@ -1,0 +1,84 @@
+//! `compute ID group contact/atom` (compute_contact_atom.html): the number of particles each
+//! particle of the group touches, `r < R_i + R_j` (LIGGGHTS 3.8, observed: a pair at a gap
+//! smaller than the skin does not count); 0 for particles outside the group. Partners count
+//! whatever their group.
+//!
+//! The candidates are the pair list of the last neighbour build while it still holds every
+//! pair that can touch; before the first run, or after particles were added, deleted or
+//! displaced, they come from a fresh neighbour search.
+
+use super::{Compute, ComputeHeader};
+use crate::contact::kernel::pair_delta;
+use crate::deck::args::Args;
+use crate::deck::diagnostic::DeckResult;
+use crate::engine::neighbor::find_pairs;
+use crate::engine::Simulation;
+
+/// The expected form.
+pub const USAGE: &str = "compute ID group contact/atom";
+
+/// Contact numbers.
+pub struct ContactAtom {
+    id: String,
+    group_bit: u32,
+}
+
+/// Parses the compute.
+pub fn new(_: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn Compute>> {
+    a.expect_count(0, 0)?;
+    Ok(Box::new(ContactAtom {
+        id: h.id.clone(),
+        group_bit: h.group_bit,
+    }))
+}
+
+impl Compute for ContactAtom {
+    fn id(&self) -> &str {
+        &self.id
+    }
+
+    fn style(&self) -> &'static str {
+        "contact/atom"
+    }
+
+    fn per_atom(&self, sim: &Simulation, column: Option<usize>) -> Option<Vec<f64>> {
+        if column.is_some() {
+            return None;
+        }
+        let p = &sim.particles;
+        let mut count = vec![0.0; p.len()];
+        let Some(domain) = &sim.domain else {
+            return Some(count);
+        };
+        let list = sim
+            .pair
+            .as_ref()
+            .and_then(|s| s.list.as_ref())
+            .filter(|l| l.owners() == p.len() && sim.neighbor_state.covers(&sim.neighbor, p));
+        let pairs: Vec<(usize, usize)> = match list {
+            Some(l) => (0..p.len())
+                .flat_map(|i| l.partners_of(i).iter().map(move |&j| (i, j)))
+                .collect(),
+            None => find_pairs(p, domain, &sim.neighbor, 1.0),
+        };
+        for (i, j) in pairs {
+            let d = pair_delta(domain, &p.x[i], &p.x[j]);
+            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+            let radsum = p.radius[i] + p.radius[j];
+            if rsq < radsum * radsum {
+                count[i] += 1.0;
+                count[j] += 1.0;
+            }
+        }
+        for (i, c) in count.iter_mut().enumerate() {
+            if p.mask[i] & self.group_bit == 0 {
+                *c = 0.0;
+            }
+        }
+        Some(count)
+    }
+
+    fn per_atom_columns(&self) -> Option<usize> {
+        Some(0)
+    }
+}
