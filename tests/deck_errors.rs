@@ -338,3 +338,11 @@ fn check_mode_leaves_out_errors_caused_by_an_earlier_failure() {
         run.stderr
     );
 }
+
+#[test]
+fn velocity_set_with_too_few_values_is_an_error_not_a_crash() {
+    // Found by tests/fuzz_deck.rs: `velocity all set 0.0` used to index past the words.
+    let run = deck(&format!("{BOX}velocity all set 0.0\n"), &[]);
+    assert_eq!(run.status, 1);
+    assert!(run.stderr.starts_with("in.deck:5:21: error: missing vy\n"), "{}", run.stderr);
+}

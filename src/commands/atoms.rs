@@ -375,8 +375,9 @@ pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
         "set" => {
             let mut components = [None; 3];
             for (d, c) in components.iter_mut().enumerate() {
-                if a.words[2 + d].text != "NULL" {
-                    *c = Some(a.f64(2 + d, ["vx", "vy", "vz"][d])? * scale[d]);
+                let what = ["vx", "vy", "vz"][d];
+                if a.word(2 + d, what)?.text != "NULL" {
+                    *c = Some(a.f64(2 + d, what)? * scale[d]);
                 }
             }
             let p = &mut s.sim.particles;

@@ -101,7 +101,7 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
     if s.mode == Mode::Check {
         let checked = s
             .sim
-            .check_run(&mut printer)
+            .check_run(&mut printer, &s.vars)
             .and_then(|()| printer.dumps.check(printer.vars));
         let warnings = std::mem::take(&mut printer.warnings);
         for w in warnings {
@@ -109,7 +109,7 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
         }
         return checked;
     }
-    let result = s.sim.run(RunOptions { steps, pre }, &mut printer);
+    let result = s.sim.run(RunOptions { steps, pre }, &mut printer, &s.vars);
     let warnings = std::mem::take(&mut printer.warnings);
     for w in warnings {
         s.warn(w);
