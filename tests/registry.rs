@@ -27,4 +27,5 @@ fn no_registered_name_is_also_listed_as_unsupported() {
     consistent(&wetdem::fixes::registry());
     consistent(&wetdem::computes::registry());
     consistent(&wetdem::regions::registry());
+    consistent(&wetdem::output::dump::registry());
 }

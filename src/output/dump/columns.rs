@@ -300,6 +300,14 @@ pub fn evaluate(
                     compute.style()
                 ))
             })?;
+            if all.len() != p.len() {
+                return Err(fail(format!(
+                    "compute {id} ({}) gave {} per-particle values for {} particles",
+                    compute.style(),
+                    all.len(),
+                    p.len()
+                )));
+            }
             Values::Real(rows.iter().map(|&i| all[i]).collect())
         }
         Source::Fix(name, index) => {
@@ -325,4 +333,108 @@ pub fn evaluate(
 /// The positions of the particles `rows`.
 pub fn positions(rows: &[usize], sim: &Simulation) -> Vec<Vec3> {
     rows.iter().map(|&i| sim.particles.x[i]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::computes::Compute;
+    use crate::deck::source::{FileId, Loc};
+    use crate::engine::particles::NewParticle;
+
+    /// Gives each particle `10 * id + column`.
+    struct PerParticle;
+
+    impl Compute for PerParticle {
+        fn id(&self) -> &str {
+            "pp"
+        }
+        fn style(&self) -> &'static str {
+            "test"
+        }
+        fn per_atom(&self, sim: &Simulation, column: Option<usize>) -> Option<Vec<f64>> {
+            let k = column.unwrap_or(0) as f64;
+            Some(
+                sim.particles
+                    .id
+                    .iter()
+                    .map(|&id| 10.0 * id as f64 + k)
+                    .collect(),
+            )
+        }
+    }
+
+    fn words(text: &str) -> Vec<Word> {
+        text.split(' ')
+            .map(|t| Word {
+                text: t.to_string(),
+                loc: Loc {
+                    file: FileId(0),
+                    line: 1,
+                    col: 1,
+                },
+                width: t.len(),
+                quoted: false,
+            })
+            .collect()
+    }
+
+    fn sim() -> Simulation {
+        let mut sim = Simulation::default();
+        for id in [7, 3] {
+            sim.particles.push(NewParticle {
+                id,
+                kind: 1,
+                x: Vec3::zeros(),
+                radius: 0.5,
+                density: 1.0,
+            });
+        }
+        sim.computes.insert("pp".into(), Box::new(PerParticle));
+        sim.particles.add_property("Temp", 1, 300.0);
+        let flux = sim.particles.add_property("directionalHeatFlux", 3, 0.0);
+        flux.values = vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        sim
+    }
+
+    #[test]
+    fn compute_and_property_columns_follow_liggghts_indexing() {
+        let sim = sim();
+        let vars = Variables::default();
+        let cols = parse(
+            &words("c_pp c_pp[2] f_Temp f_Temp[0] f_directionalHeatFlux[3] id"),
+            &sim,
+        )
+        .unwrap();
+        let values: Vec<Values> = cols
+            .iter()
+            .map(|c| evaluate(c, &[1, 0], &sim, &vars).unwrap())
+            .collect();
+        assert_eq!(values[0], Values::Real(vec![30.0, 70.0]));
+        assert_eq!(values[1], Values::Real(vec![32.0, 72.0]));
+        assert_eq!(values[2], Values::Real(vec![300.0, 300.0]));
+        assert_eq!(values[3], values[2]);
+        assert_eq!(values[4], Values::Real(vec![6.0, 3.0]), "[3] is z, 1-based");
+        assert_eq!(values[5], Values::Int(vec![3, 7]));
+        assert!(cols[5].integer() && !cols[0].integer());
+    }
+
+    #[test]
+    fn wrong_indices_are_errors() {
+        let sim = sim();
+        for (text, message) in [
+            ("c_pp[0]", "numbered from 1"),
+            ("f_Temp[1]", "write f_Temp or f_Temp[0]"),
+            (
+                "f_directionalHeatFlux",
+                "name one as f_directionalHeatFlux[1]",
+            ),
+            ("f_directionalHeatFlux[4]", "numbered from 1"),
+            ("c_pp[x]", "integer in brackets"),
+            ("f_Tmp", "did you mean 'Temp'"),
+        ] {
+            let e = parse(&words(text), &sim).unwrap_err();
+            assert!(e.message.contains(message), "{text}: {}", e.message);
+        }
+    }
 }
