@@ -216,11 +216,11 @@ fn errors_are_located_with_suggestions() {
         ),
         (
             "dump d all custom 10 dump.a id\ndump_modify d binary yes\n",
-            "not supported yet: dump_modify binary for dump custom",
+            "dump_modify binary does not apply to dump custom",
         ),
         (
             "dump d all custom/vtk 10 d*.vtk id\ndump_modify d format \"%d\"\n",
-            "not supported yet: dump_modify format for dump custom/vtk",
+            "dump_modify format does not apply to dump custom/vtk",
         ),
         (
             "dump d all custom/vtk 10 d*.vtu id\n",

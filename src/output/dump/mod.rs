@@ -144,6 +144,12 @@ const NOT_YET: &[&str] = &[
     "framerate",
 ];
 
+/// The widest step `dump_modify pad` may ask for (a step has at most 19 digits).
+const MAX_PAD: u64 = 64;
+
+/// Keywords only some styles take: `format` (custom), `binary` and `label` (custom/vtk).
+const STYLE_SPECIFIC: &[&str] = &["format", "binary", "label"];
+
 /// Keywords every style takes.
 const COMMON: &[&str] = &["every", "first", "sort", "pad", "append", "flush", "buffer"];
 
@@ -191,16 +197,6 @@ impl Dump {
         }
     }
 
-    /// The dump ID.
-    pub fn id(&self) -> &str {
-        &self.id
-    }
-
-    /// The style name.
-    pub fn style(&self) -> &'static str {
-        self.style.style()
-    }
-
     /// Applies the `dump_modify` keyword at `a.words[i]` and its values; returns the number
     /// of words used.
     pub fn modify(&mut self, a: &Args, i: usize) -> DeckResult<usize> {
@@ -236,7 +232,13 @@ impl Dump {
                 Ok(2)
             }
             "pad" => {
-                self.pad = a.count(i + 1, "pad width")? as usize;
+                let pad = a.count(i + 1, "pad width")?;
+                if pad > MAX_PAD {
+                    return Err(
+                        a.words[i + 1].error(format!("pad {pad}: at most {MAX_PAD} digits"))
+                    );
+                }
+                self.pad = pad as usize;
                 Ok(2)
             }
             "append" => {
@@ -256,25 +258,18 @@ impl Dump {
             }
             key => match self.style.modify(a, i) {
                 Some(used) => used,
-                None if NOT_YET.contains(&key) || ["format", "binary", "label"].contains(&key) => {
-                    Err(word.error(format!(
-                        "not supported yet: dump_modify {key}{}",
-                        if NOT_YET.contains(&key) {
-                            String::new()
-                        } else {
-                            format!(" for dump {}", self.style.style())
-                        }
-                    )))
+                None if STYLE_SPECIFIC.contains(&key) => Err(word.error(format!(
+                    "dump_modify {key} does not apply to dump {}",
+                    self.style.style()
+                ))),
+                None if NOT_YET.contains(&key) => {
+                    Err(word.error(format!("not supported yet: dump_modify {key}")))
                 }
                 None => Err(word.error(format!(
                     "unknown dump_modify keyword '{key}'{}",
                     did_you_mean(
                         key,
-                        COMMON
-                            .iter()
-                            .chain(["format", "binary", "label"].iter())
-                            .chain(NOT_YET)
-                            .copied()
+                        COMMON.iter().chain(STYLE_SPECIFIC).chain(NOT_YET).copied()
                     )
                 ))),
             },
