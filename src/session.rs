@@ -58,7 +58,8 @@ struct Unresolved {
     domain: bool,
     /// The pair style.
     pair: bool,
-    /// Some fix failed: per-particle properties it would have created are missing.
+    /// Some fix failed: per-particle properties it would have created are missing (as are
+    /// those of a failed pair style's model, e.g. liquid content).
     fix: bool,
     /// Errors already shown (place and message): a loop repeats them.
     shown: std::collections::HashSet<(Option<Loc>, String)>,
@@ -88,7 +89,7 @@ impl Unresolved {
         self.ids.iter().any(|id| m.contains(&format!("'{id}'")))
             || (self.domain && (m.contains("needs the box") || m.contains("needs an atom style")))
             || (self.pair && m.contains("needs a pair style"))
-            || (self.fix && m.contains("no per-particle property"))
+            || ((self.fix || self.pair) && m.contains("no per-particle property"))
     }
 }
 
