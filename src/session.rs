@@ -12,7 +12,7 @@ use crate::deck::suggest::did_you_mean;
 use crate::deck::text::{logical_lines, LocatedText, LogicalLine};
 use crate::deck::variables::{Variable, Variables};
 use crate::deck::words::{split_words, strip_comment, Word};
-use crate::engine::Simulation;
+use crate::engine::{Report, Simulation};
 use crate::output::console::Console;
 use crate::output::thermo::Thermo;
 use crate::registry::Registry;
@@ -337,7 +337,14 @@ impl Session {
             command: name,
             words: &words[1..],
         };
-        run(self, args).map_err(|d| {
+        let result = run(self, args);
+        for report in std::mem::take(&mut self.sim.reports) {
+            match report {
+                Report::Line(line) => self.console.line(&line),
+                Report::Warning(w) => self.warn(w),
+            }
+        }
+        result.map_err(|d| {
             if self.mode == Mode::Check {
                 self.unresolved.record(words);
             }

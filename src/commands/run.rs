@@ -36,6 +36,10 @@ impl RunOutput for Printer<'_> {
     fn warn(&mut self, warning: Diagnostic) {
         self.warnings.push(warning);
     }
+
+    fn message(&mut self, line: &str) {
+        self.console.line(line);
+    }
 }
 
 /// `run N [upto] [pre yes|no] [post yes|no]`.

@@ -22,6 +22,10 @@ impl Stages {
     pub const FINAL_INTEGRATE: Stages = Stages(4);
     /// After the step is complete: checks, transport, output-side bookkeeping.
     pub const END_OF_STEP: Stages = Stages(8);
+    /// After the first half of integration, before the neighbour check (LIGGGHTS's
+    /// pre_exchange): particle insertion. Particles added here are announced to every fix
+    /// ([`Fix::grow`]) and force a neighbour-list rebuild in the same step.
+    pub const PRE_EXCHANGE: Stages = Stages(16);
 
     /// Whether `other`'s stages are all included.
     pub fn contains(self, other: Stages) -> bool {
@@ -59,6 +63,9 @@ pub struct StepContext<'a> {
     pub cut_neigh_max: f64,
     /// Warnings raised during the step, reported by the run loop.
     pub warnings: &'a mut Vec<Diagnostic>,
+    /// Lines for the screen and the log (LIGGGHTS's `INFO:` lines), printed by the run loop
+    /// after the stage, before the step's thermo output.
+    pub messages: &'a mut Vec<String>,
 }
 
 /// A fix: something that acts on particles at stages of each step, or holds data.
@@ -87,6 +94,9 @@ pub trait Fix: Send {
     /// First half of the step (velocity Verlet: half kick and drift).
     fn initial_integrate(&mut self, _ctx: &mut StepContext) {}
 
+    /// Before the neighbour check ([`Stages::PRE_EXCHANGE`]): may append particles.
+    fn pre_exchange(&mut self, _ctx: &mut StepContext) {}
+
     /// After the pair forces.
     fn post_force(&mut self, _ctx: &mut StepContext) {}
 
@@ -112,4 +122,10 @@ pub trait Fix: Send {
 
     /// Called when particles are added at the end of the arrays (now `n` in all).
     fn grow(&mut self, _n: usize) {}
+
+    /// The concrete fix, for a fix that reads another one's definition (a particle
+    /// distribution reading its templates); `None` for fixes nobody reads.
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
+    }
 }

@@ -9,6 +9,7 @@ pub mod lattice;
 pub mod neighbor;
 pub mod particles;
 pub mod query;
+pub mod random;
 pub mod run;
 
 use crate::computes::Compute;
@@ -31,6 +32,16 @@ pub enum Units {
     Si,
     /// cgs: cm, g, s, dyne, K.
     Cgs,
+}
+
+/// Something a command reported while it defined things (a fix printing its settings, a
+/// warning about a value), printed by the session once the command returns.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Report {
+    /// A line for the screen and the log.
+    Line(String),
+    /// A warning.
+    Warning(crate::deck::diagnostic::Diagnostic),
 }
 
 /// The engine state.
@@ -84,6 +95,8 @@ pub struct Simulation {
     pub pair: Option<run::PairStyle>,
     /// What happens to particles that leave through a fixed boundary.
     pub lost_policy: run::LostPolicy,
+    /// What the current command reported, for the session to print after it.
+    pub reports: Vec<Report>,
     /// When the session started, for `cpu`.
     started: Instant,
 }
@@ -115,6 +128,7 @@ impl Default for Simulation {
             computes: IndexMap::new(),
             pair: None,
             lost_policy: run::LostPolicy::Error,
+            reports: Vec::new(),
             started: Instant::now(),
         }
     }

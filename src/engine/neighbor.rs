@@ -100,13 +100,19 @@ impl NeighborState {
     }
 
     /// Called once per step after the first half of integration: decides whether to rebuild.
-    /// The displacement test also catches non-finite positions.
+    /// The displacement test also catches non-finite positions. A list built for another
+    /// number of particles (insertion added some) is rebuilt at once, whatever `delay`,
+    /// `every` and `once` say.
     pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
         self.ago += 1;
+        if self.is_stale(p) {
+            self.builds += 1;
+            return Check::Rebuild;
+        }
         if settings.once || self.ago < settings.delay || !self.ago.is_multiple_of(settings.every) {
             return first_not_finite(p).map_or(Check::Keep, Check::NotFinite);
         }
-        let decided = if !settings.check || self.x_hold.len() != p.len() {
+        let decided = if !settings.check {
             Check::Rebuild
         } else {
             let limit = 0.25 * settings.skin * settings.skin;

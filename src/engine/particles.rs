@@ -212,11 +212,13 @@ impl Particles {
 
     /// Kinetic energy of translation of the particles in `group_bit`:
     /// `1/2 * sum(m |v|^2)`, summed first and halved last as LIGGGHTS's compute ke does.
+    /// (The sums start from +0: `Iterator::sum` of no floats is -0, which would print as
+    /// `-0` for an empty group.)
     pub fn translational_energy(&self, group_bit: u32) -> f64 {
         let sum: f64 = (0..self.len())
             .filter(|&i| self.mask[i] & group_bit != 0)
             .map(|i| self.mass[i] * self.v[i].norm_squared())
-            .sum();
+            .fold(0.0, |a, b| a + b);
         0.5 * sum
     }
 
@@ -230,7 +232,7 @@ impl Particles {
                 let w = self.omega[i];
                 (w.x * w.x + w.y * w.y + w.z * w.z) * self.radius[i] * self.radius[i] * self.mass[i]
             })
-            .sum();
+            .fold(0.0, |a, b| a + b);
         0.5 * SPHERE_INERTIA * sum
     }
 }

@@ -1,10 +1,13 @@
 //! The run loop (LIGGGHTS `run` with the Verlet integrator, docs/dev/liggghts-behaviour.md
 //! section 7): set-up, then per step
 //! 1. step += 1, fixes' initial_integrate (half kick + drift);
-//! 2. neighbour check; on rebuild: periodic wrap, lost particles, shrink-wrap, new pair list;
-//! 3. forces cleared, pair forces, fixes' post_force (gravity, walls) in definition order;
-//! 4. fixes' final_integrate (half kick), end_of_step;
-//! 5. output when due.
+//! 2. fixes' pre_exchange (insertion); particles added there are announced to the fixes
+//!    ([`Simulation::particles_added`]) and make the neighbour list stale;
+//! 3. neighbour check (a stale list is always rebuilt); on rebuild: periodic wrap, lost
+//!    particles, shrink-wrap, new pair list;
+//! 4. forces cleared, pair forces, fixes' post_force (gravity, walls) in definition order;
+//! 5. fixes' final_integrate (half kick), end_of_step;
+//! 6. output when due.
 //!
 //! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats.
 
@@ -37,6 +40,8 @@ pub trait RunOutput {
     fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), String>;
     /// Reports a warning.
     fn warn(&mut self, warning: Diagnostic);
+    /// Prints a line on the screen and in the log now (a fix's `INFO:` line).
+    fn message(&mut self, line: &str);
 }
 
 /// What LIGGGHTS lost particles do (`thermo_modify lost`).
@@ -134,6 +139,7 @@ impl Simulation {
         for k in 0..options.steps {
             self.step += 1;
             self.stage(Stages::INITIAL_INTEGRATE, false, out);
+            self.pre_exchange(out);
             let t = Instant::now();
             match self.neighbor_state.check(&self.neighbor, &self.particles) {
                 Check::Keep => {}
@@ -213,6 +219,7 @@ impl Simulation {
         }
         let cut = self.cut_neigh_max();
         let mut warnings = Vec::new();
+        let mut messages = Vec::new();
         let mut failure = None;
         {
             let domain = self.domain.as_ref().expect("checked by run");
@@ -228,6 +235,7 @@ impl Simulation {
                     units_si: si,
                     cut_neigh_max: cut,
                     warnings: &mut warnings,
+                    messages: &mut messages,
                 };
                 if let Err(m) = fix.init(&mut ctx) {
                     failure = Some(Diagnostic::error(format!(
@@ -238,6 +246,9 @@ impl Simulation {
                     break;
                 }
             }
+        }
+        for m in messages {
+            out.message(&m);
         }
         for w in warnings.drain(..) {
             out.warn(w);
@@ -346,6 +357,7 @@ impl Simulation {
         let cut = self.cut_neigh_max();
         let domain = self.domain.as_ref().expect("checked by run");
         let mut warnings = Vec::new();
+        let mut messages = Vec::new();
         for fix in &mut self.fixes {
             if !setup && !fix.stages().contains(stage) {
                 continue;
@@ -361,6 +373,7 @@ impl Simulation {
                 units_si: self.units == super::Units::Si,
                 cut_neigh_max: cut,
                 warnings: &mut warnings,
+                messages: &mut messages,
             };
             if setup {
                 fix.setup(&mut ctx);
@@ -368,6 +381,8 @@ impl Simulation {
             }
             if stage == Stages::INITIAL_INTEGRATE {
                 fix.initial_integrate(&mut ctx);
+            } else if stage == Stages::PRE_EXCHANGE {
+                fix.pre_exchange(&mut ctx);
             } else if stage == Stages::POST_FORCE {
                 fix.post_force(&mut ctx);
             } else if stage == Stages::FINAL_INTEGRATE {
@@ -376,8 +391,23 @@ impl Simulation {
                 fix.end_of_step(&mut ctx);
             }
         }
+        for m in messages {
+            out.message(&m);
+        }
         for w in warnings {
             out.warn(w);
+        }
+    }
+
+    /// The pre_exchange stage (insertion). Particles appended there are announced to the
+    /// fixes; the neighbour list then no longer matches the particles
+    /// ([`super::neighbor::NeighborState::is_stale`]), so the check that follows rebuilds it
+    /// whatever `delay`, `every` and `once` say, as LIGGGHTS reneighbours on insertion steps.
+    fn pre_exchange(&mut self, out: &mut dyn RunOutput) {
+        let before = self.particles.len();
+        self.stage(Stages::PRE_EXCHANGE, false, out);
+        if self.particles.len() != before {
+            self.particles_added();
         }
     }
 

@@ -39,6 +39,15 @@ impl Region for Cylinder {
         self.lo <= a && a <= self.hi && (del1 * del1 + del2 * del2).sqrt() <= self.radius
     }
 
+    /// Inside iff `lo + r <= a <= hi - r` along the axis and the distance from the axis
+    /// plus `r` is at most the cylinder's radius.
+    fn contains_sphere(&self, x: &Vec3, radius: f64) -> bool {
+        let (d1, d2) = across(self.axis);
+        let a = x[self.axis];
+        let off = (x[d1] - self.center[0]).hypot(x[d2] - self.center[1]);
+        self.lo + radius <= a && a <= self.hi - radius && off + radius <= self.radius
+    }
+
     fn bounding_box(&self) -> Option<(Vec3, Vec3)> {
         let (d1, d2) = across(self.axis);
         let mut lo = Vec3::zeros();

@@ -58,6 +58,23 @@ pub trait Region: Send + Sync + std::fmt::Debug {
     /// `INF` bounds appear as ±1e20, as in LIGGGHTS.
     fn bounding_box(&self) -> Option<(Vec3, Vec3)>;
 
+    /// Whether the whole sphere of `radius` around `x` is inside (`all_in yes` of the
+    /// insertion fixes). The default tests the centre and the 26 points of the sphere in the
+    /// axis, face-diagonal and body-diagonal directions: exact for blocks and planes, an
+    /// approximation for curved faces; sphere and cylinder give the exact answer.
+    fn contains_sphere(&self, x: &Vec3, radius: f64) -> bool {
+        if !self.contains(x) {
+            return false;
+        }
+        (-1i32..=1)
+            .flat_map(|i| (-1i32..=1).flat_map(move |j| (-1i32..=1).map(move |k| (i, j, k))))
+            .filter(|&d| d != (0, 0, 0))
+            .all(|(i, j, k)| {
+                let dir = Vec3::new(f64::from(i), f64::from(j), f64::from(k));
+                self.contains(&(x + dir * (radius / dir.norm())))
+            })
+    }
+
     /// The style name as written in a deck (`block`, `sphere`, ...).
     fn style(&self) -> &'static str;
 

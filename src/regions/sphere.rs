@@ -27,6 +27,11 @@ impl Region for Sphere {
         (d.x * d.x + d.y * d.y + d.z * d.z).sqrt() <= self.radius
     }
 
+    /// Inside iff `|x - centre| + radius <= R`.
+    fn contains_sphere(&self, x: &Vec3, radius: f64) -> bool {
+        (x - self.center).norm() + radius <= self.radius
+    }
+
     fn bounding_box(&self) -> Option<(Vec3, Vec3)> {
         let r = Vec3::repeat(self.radius);
         Some((self.center - r, self.center + r))

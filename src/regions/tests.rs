@@ -527,3 +527,25 @@ fn parse_region_command_returns_define_and_delete() {
     let line = Line::new("region R delete");
     assert!(parse_region_command(line.args(), &ctx).is_err());
 }
+
+#[test]
+fn contains_sphere_needs_the_whole_sphere_inside() {
+    let mut s = unit_box();
+    let block = s.define("region B block 0 2 0 2 0 2");
+    assert!(block.contains_sphere(&p(1.0, 1.0, 1.0), 1.0));
+    assert!(!block.contains_sphere(&p(1.0, 1.0, 0.9), 1.0));
+    assert!(block.contains(&p(1.0, 1.0, 0.1)));
+    assert!(!block.contains_sphere(&p(1.0, 1.0, 0.1), 0.2));
+    let sphere = s.define("region S sphere 0 0 0 2");
+    assert!(sphere.contains_sphere(&p(0.5, 0.5, 0.5), 1.0));
+    // |x| = 1.0392, so |x| + 1 > 2 although the probe points along the axes are inside.
+    assert!(!sphere.contains_sphere(&p(0.6, 0.6, 0.6), 1.0));
+    let cylinder = s.define("region C cylinder z 0 0 1 -1 1");
+    assert!(cylinder.contains_sphere(&p(0.0, 0.0, 0.0), 0.5));
+    assert!(!cylinder.contains_sphere(&p(0.0, 0.0, 0.6), 0.5));
+    assert!(!cylinder.contains_sphere(&p(0.4, 0.4, 0.0), 0.5));
+    // The default test (the outside of a sphere).
+    let out = s.define("region O sphere 0 0 0 1 side out");
+    assert!(out.contains_sphere(&p(2.5, 0.0, 0.0), 1.0));
+    assert!(!out.contains_sphere(&p(1.5, 0.0, 0.0), 1.0));
+}
