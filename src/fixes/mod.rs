@@ -1,7 +1,12 @@
 //! Fix styles: one file per style, registered by name in [`registry`].
 
 pub mod gravity;
+pub mod insert_pack;
+pub mod insert_rate_region;
+pub mod insertion;
 pub mod nve_sphere;
+pub mod particledistribution_discrete;
+pub mod particletemplate_sphere;
 pub mod property_global;
 pub mod wall_gran;
 
@@ -30,7 +35,33 @@ pub type FixCtor = fn(&mut Simulation, &FixHeader, Args) -> DeckResult<Box<dyn F
 pub fn registry() -> Registry<FixCtor> {
     let mut r: Registry<FixCtor> = Registry::new("fix style", "fix", liggghts_names::FIXES);
     r.add("gravity", gravity::USAGE, gravity::new)
+        .add("insert/pack", insert_pack::USAGE, insert_pack::new)
+        .add(
+            "insert/rate/region",
+            insert_rate_region::USAGE,
+            insert_rate_region::new,
+        )
         .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)
+        .add(
+            "particledistribution/discrete",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_massbased,
+        )
+        .add(
+            "particledistribution/discrete/massbased",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_massbased,
+        )
+        .add(
+            "particledistribution/discrete/numberbased",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_numberbased,
+        )
+        .add(
+            "particletemplate/sphere",
+            particletemplate_sphere::USAGE,
+            particletemplate_sphere::new,
+        )
         .add(
             "property/global",
             property_global::USAGE,
