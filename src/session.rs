@@ -340,7 +340,14 @@ impl Session {
         let result = run(self, args);
         for report in std::mem::take(&mut self.sim.reports) {
             match report {
-                Report::Line(line) => self.console.line(&line),
+                Report::Line(line) => {
+                    if let Some(text) = line.screen {
+                        self.console.screen_line(&text);
+                    }
+                    if let Some(text) = line.log {
+                        self.console.log_line(&text);
+                    }
+                }
                 Report::Warning(w) => self.warn(w),
             }
         }

@@ -5,6 +5,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::format_g;
 use crate::deck::variables::Variables;
+use crate::engine::fix::Message;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
 use crate::engine::Simulation;
 use crate::output::console::Console;
@@ -37,8 +38,13 @@ impl RunOutput for Printer<'_> {
         self.warnings.push(warning);
     }
 
-    fn message(&mut self, line: &str) {
-        self.console.line(line);
+    fn message(&mut self, message: &Message) {
+        if let Some(line) = &message.screen {
+            self.console.screen_line(line);
+        }
+        if let Some(line) = &message.log {
+            self.console.log_line(line);
+        }
     }
 }
 

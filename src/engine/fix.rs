@@ -40,6 +40,35 @@ impl std::ops::BitOr for Stages {
     }
 }
 
+/// A line a fix prints (LIGGGHTS's `INFO:` lines), which LIGGGHTS sometimes words
+/// differently on the screen and in the log, or writes to one of them only.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Message {
+    /// The screen's line, if any.
+    pub screen: Option<String>,
+    /// The log's line, if any.
+    pub log: Option<String>,
+}
+
+impl Message {
+    /// The same line on the screen and in the log.
+    pub fn both(line: impl Into<String>) -> Self {
+        let line = line.into();
+        Message {
+            screen: Some(line.clone()),
+            log: Some(line),
+        }
+    }
+
+    /// A line for the screen only.
+    pub fn screen(line: impl Into<String>) -> Self {
+        Message {
+            screen: Some(line.into()),
+            log: None,
+        }
+    }
+}
+
 /// What a fix sees of the simulation during a step.
 pub struct StepContext<'a> {
     /// The particles (forces are being accumulated into them).
@@ -65,7 +94,7 @@ pub struct StepContext<'a> {
     pub warnings: &'a mut Vec<Diagnostic>,
     /// Lines for the screen and the log (LIGGGHTS's `INFO:` lines), printed by the run loop
     /// after the stage, before the step's thermo output.
-    pub messages: &'a mut Vec<String>,
+    pub messages: &'a mut Vec<Message>,
 }
 
 /// A fix: something that acts on particles at stages of each step, or holds data.

@@ -38,8 +38,8 @@ pub enum Units {
 /// warning about a value), printed by the session once the command returns.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Report {
-    /// A line for the screen and the log.
-    Line(String),
+    /// A line for the screen, the log or both.
+    Line(fix::Message),
     /// A warning.
     Warning(crate::deck::diagnostic::Diagnostic),
 }

@@ -156,18 +156,19 @@ impl Simulation {
                         ))
                     }
                 };
+                // An empty group gives LIGGGHTS's BIG: zmax of no particles is -1e20.
                 let values = members.iter().map(|&i| p.x[i][d]);
                 Ok(if max {
-                    values.fold(-f64::MAX, f64::max)
+                    values.fold(-1.0e20, f64::max)
                 } else {
-                    values.fold(f64::MAX, f64::min)
+                    values.fold(1.0e20, f64::min)
                 })
             }
             "ke" => {
                 let sum: f64 = members
                     .iter()
                     .map(|&i| p.mass[i] * p.v[i].norm_squared())
-                    .sum();
+                    .fold(0.0, |a, b| a + b);
                 Ok(0.5 * sum)
             }
             "gyration" => {

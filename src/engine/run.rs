@@ -12,7 +12,7 @@
 //! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats.
 
 use super::domain::Boundary;
-use super::fix::{Stages, StepContext};
+use super::fix::{Message, Stages, StepContext};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
@@ -40,8 +40,8 @@ pub trait RunOutput {
     fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), String>;
     /// Reports a warning.
     fn warn(&mut self, warning: Diagnostic);
-    /// Prints a line on the screen and in the log now (a fix's `INFO:` line).
-    fn message(&mut self, line: &str);
+    /// Prints a fix's message (an `INFO:` line) on the screen and in the log now.
+    fn message(&mut self, message: &Message);
 }
 
 /// What LIGGGHTS lost particles do (`thermo_modify lost`).

@@ -24,7 +24,7 @@ use super::insertion::{
 use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
-use crate::engine::fix::Fix;
+use crate::engine::fix::{Fix, Message};
 use crate::engine::particles::Particles;
 use crate::engine::Simulation;
 
@@ -129,11 +129,11 @@ impl Target for Pack {
     const STYLE: &'static str = "insert/pack";
 
     /// `INFO: Particle insertion ID: inserting every N steps` (0 for once).
-    fn init(&mut self, ins: &Inserter, _dt: f64) -> Result<Vec<String>, String> {
-        Ok(vec![format!(
+    fn init(&mut self, ins: &Inserter, _dt: f64) -> Result<Vec<Message>, String> {
+        Ok(vec![Message::both(format!(
             "INFO: Particle insertion {}: inserting every {} steps",
             ins.id, ins.insert_every
-        )])
+        ))])
     }
 
     fn wanted(&mut self, ins: &mut Inserter, p: &Particles) -> u64 {

@@ -13,7 +13,8 @@
 //!
 //! The set-up lines, as LIGGGHTS prints them:
 //! `INFO: Particle insertion ID: 4.000000 particles every 200 steps - particle rate
-//! 2000.000000  (mass rate 1.340413e+00)` and, for a finite total,
+//! 2000.000000  (mass rate 1.340413e+00)` on the screen (`2000.000000, (mass` in the log)
+//! and, for a finite total,
 //! `      100 particles (mass 6.702064e-02) within 5000 steps`, where the step count is
 //! `floor(N / n) * insert_every`, or 0 when `n >= N` (LIGGGHTS's numbers for N, n =
 //! 1000, 1000 -> 0; 1001, 1000 -> 100; 1, 0.5 -> 200 with insert_every 100).
@@ -26,7 +27,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::{format_e, format_f};
-use crate::engine::fix::Fix;
+use crate::engine::fix::{Fix, Message};
 use crate::engine::particles::Particles;
 use crate::engine::Simulation;
 
@@ -107,7 +108,7 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
 impl Target for RateRegion {
     const STYLE: &'static str = "insert/rate/region";
 
-    fn init(&mut self, ins: &Inserter, dt: f64) -> Result<Vec<String>, String> {
+    fn init(&mut self, ins: &Inserter, dt: f64) -> Result<Vec<Message>, String> {
         let mass = ins.distribution.mass_expectancy();
         let particle_rate = match self.rate {
             Rate::Particles(r) => r,
@@ -119,24 +120,30 @@ impl Target for RateRegion {
             Amount::Mass(m) => Some((m / mass).floor() as u64),
             Amount::Unlimited => None,
         };
-        let mut lines = vec![format!(
-            "INFO: Particle insertion {}: {} particles every {} steps - particle rate {}  (mass rate {})",
-            ins.id,
-            format_f(self.per_insertion, 6),
-            ins.insert_every,
-            format_f(particle_rate, 6),
-            format_e(particle_rate * mass, 6)
-        )];
+        let line = |separator: &str| {
+            format!(
+                "INFO: Particle insertion {}: {} particles every {} steps - particle rate {}{separator} (mass rate {})",
+                ins.id,
+                format_f(self.per_insertion, 6),
+                ins.insert_every,
+                format_f(particle_rate, 6),
+                format_e(particle_rate * mass, 6)
+            )
+        };
+        let mut lines = vec![Message {
+            screen: Some(line(" ")),
+            log: Some(line(",")),
+        }];
         if let Some(n) = self.total {
             let steps = if self.per_insertion >= n as f64 {
                 0
             } else {
                 (n as f64 / self.per_insertion).floor() as u64 * ins.insert_every
             };
-            lines.push(format!(
+            lines.push(Message::both(format!(
                 "      {n} particles (mass {}) within {steps} steps",
                 format_e(n as f64 * mass, 6)
-            ));
+            )));
         }
         Ok(lines)
     }

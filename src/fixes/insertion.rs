@@ -27,9 +27,11 @@
 //!   `INFO: Particle insertion ID: inserted N particle templates (mass M) at step S` and
 //!   ` - a total of N particle templates (mass M) inserted so far.`; a warning when fewer
 //!   than requested fit ("Less insertions than requested", printed whatever `verbose`
-//!   says). At the first run: `INFO: Resetting random generator for region R` and the
-//!   style's line. (LIGGGHTS also prints `insertion: proc 0 at N %` progress lines on the
-//!   screen only; wetdem does not.)
+//!   says). At the first run: `INFO: Resetting random generator for region R` (screen
+//!   only) and the style's line. With `overlapcheck yes` and `verbose yes`, a batch of
+//!   n >= 10 also prints `insertion: proc 0 at P %` on the screen only before its particle
+//!   k whenever k is a multiple of `n / 10` (integer division; P = 10 k / (n / 10), so a
+//!   batch of 15 counts to 140 %).
 //!
 //! The random streams are wetdem's own ([`ParkMiller`] seeded with the fix's seed); results
 //! agree with LIGGGHTS statistically, not particle by particle.
@@ -42,7 +44,7 @@ use crate::deck::numfmt::format_e;
 use crate::deck::suggest::did_you_mean;
 use crate::deck::words::Word;
 use crate::engine::domain::{Boundary, Domain};
-use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::fix::{Fix, Message, Stages, StepContext};
 use crate::engine::particles::{NewParticle, Particles, Vec3};
 use crate::engine::random::{is_valid_seed, ParkMiller};
 use crate::engine::Simulation;
@@ -150,6 +152,7 @@ pub struct General<'a> {
 /// Settings from the general keywords that the inserter keeps.
 pub struct Common {
     seed: i64,
+    seed_word: Word,
     distribution: Option<Distribution>,
     verbose: bool,
     maxattempt: u64,
@@ -181,6 +184,7 @@ pub fn parse_general<'a>(sim: &Simulation, a: &Args<'a>) -> DeckResult<General<'
     }
     let mut c = Common {
         seed: parse_seed(a, 1)?,
+        seed_word: a.words[1].clone(),
         distribution: None,
         verbose: true,
         maxattempt: 50,
@@ -486,6 +490,18 @@ impl Inserter {
             missing(a, "an insertion fix needs 'distributiontemplate ID'")
                 .hint("give the ID of a fix particledistribution/discrete")
         })?;
+        let mut seeds: Vec<i64> = distribution.templates.iter().map(|t| t.seed).collect();
+        seeds.extend([distribution.seed, general.seed]);
+        seeds.sort_unstable();
+        if seeds.windows(2).any(|w| w[0] == w[1]) {
+            return Err(general
+                .seed_word
+                .error(format!(
+                    "the seeds of fix {}, of distribution {} and of its templates must all differ (as LIGGGHTS requires)",
+                    h.id, distribution.id
+                ))
+                .hint("e.g. 15485863, 15485867, 32452843, 32452867, 49979687, 49979693, 67867967"));
+        }
         let (region_id, region) = place
             .region
             .ok_or_else(|| missing(a, "an insertion fix needs 'region ID'"))?;
@@ -596,7 +612,14 @@ impl Inserter {
             count: 0,
             mass: 0.0,
         };
-        'particles: for k in kinds {
+        let tenth = kinds.len() / 10;
+        'particles: for (n, k) in kinds.into_iter().enumerate() {
+            if self.verbose && self.overlapcheck && tenth > 0 && n % tenth == 0 {
+                ctx.messages.push(Message::screen(format!(
+                    "insertion: proc 0 at {} %",
+                    n / tenth * 10
+                )));
+            }
             let t = self.distribution.templates[k].clone();
             let (lo, hi) = self.sampling_box(domain, t.radius);
             let x = loop {
@@ -631,18 +654,18 @@ impl Inserter {
         self.inserted += batch.count;
         self.inserted_mass += batch.mass;
         if self.verbose {
-            ctx.messages.push(format!(
+            ctx.messages.push(Message::both(format!(
                 "INFO: Particle insertion {}: inserted {} particle templates (mass {}) at step {}",
                 self.id,
                 batch.count,
                 format_e(batch.mass, 6),
                 ctx.step
-            ));
-            ctx.messages.push(format!(
+            )));
+            ctx.messages.push(Message::both(format!(
                 " - a total of {} particle templates (mass {}) inserted so far.",
                 self.inserted,
                 format_e(self.inserted_mass, 6)
-            ));
+            )));
         }
         if batch.count < batch.wanted {
             ctx.warnings.push(
@@ -759,7 +782,7 @@ pub trait Target: Send + 'static {
 
     /// Checks at every run set-up once the region volume is known; returns the style's
     /// set-up lines (printed at the first run only).
-    fn init(&mut self, ins: &Inserter, dt: f64) -> Result<Vec<String>, String>;
+    fn init(&mut self, ins: &Inserter, dt: f64) -> Result<Vec<Message>, String>;
 
     /// The number of particles to insert at this insertion step.
     fn wanted(&mut self, ins: &mut Inserter, p: &Particles) -> u64;
@@ -829,10 +852,10 @@ impl<T: Target> Fix for Insertion<T> {
         }
         let lines = self.target.init(&self.ins, ctx.dt)?;
         if !std::mem::replace(&mut self.announced, true) {
-            ctx.messages.push(format!(
+            ctx.messages.push(Message::screen(format!(
                 "INFO: Resetting random generator for region {}",
                 self.ins.region_id
-            ));
+            )));
             ctx.messages.extend(lines);
         }
         Ok(())

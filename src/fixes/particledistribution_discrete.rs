@@ -13,7 +13,7 @@
 //! they are always normalised to sum 1, with the warning "sum of distribution weights != 1"
 //! when `|sum - 1| > 1e-5` (0.3 + 0.70001 warns, 0.3 + 0.7000099 does not); a template may
 //! appear once; the definition prints the mass% table (mass-based styles) and the number%
-//! table; a template whose volume is below its `volume_limit` is an error.
+//! table on the screen (not in the log); a template whose volume is below its `volume_limit` is an error.
 
 use super::insertion::parse_seed;
 use super::particletemplate_sphere::ParticleTemplate;
@@ -22,7 +22,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::deck::numfmt::{format_e, format_f};
 use crate::deck::suggest::did_you_mean;
-use crate::engine::fix::{Fix, Stages};
+use crate::engine::fix::{Fix, Message, Stages};
 use crate::engine::random::ParkMiller;
 use crate::engine::{Report, Simulation};
 
@@ -56,6 +56,8 @@ pub struct Distribution {
     pub number_fraction: Vec<f64>,
     /// Mass fraction of each template (sums to 1).
     pub mass_fraction: Vec<f64>,
+    /// The distribution's seed (an insertion fix's seed must differ from it).
+    pub seed: i64,
     /// Draws the templates of the remainders of a batch (state kept for restarts).
     pub random: ParkMiller,
 }
@@ -100,6 +102,7 @@ impl Distribution {
             templates,
             number_fraction,
             mass_fraction,
+            seed,
             random: ParkMiller::new(seed),
         }
     }
@@ -293,7 +296,7 @@ fn parse(
         distribution
             .tables(mass_based)
             .into_iter()
-            .map(Report::Line),
+            .map(|line| Report::Line(Message::screen(line))),
     );
     Ok(Box::new(DistributionFix { distribution }))
 }
@@ -324,6 +327,7 @@ mod tests {
         ParticleTemplate {
             id: id.to_string(),
             group_bit: 1,
+            seed: 15485863,
             atom_type: 1,
             radius,
             density,

@@ -33,6 +33,8 @@ pub struct ParticleTemplate {
     pub id: String,
     /// The template fix's group: inserted particles join it.
     pub group_bit: u32,
+    /// The template's seed (an insertion fix's seed must differ from it).
+    pub seed: i64,
     /// Atom type (material), >= 1.
     pub atom_type: u32,
     /// Radius (length), >= 0.
@@ -62,7 +64,7 @@ pub struct TemplateSphere {
 
 /// Parses the template.
 pub fn new(_: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix>> {
-    parse_seed(&a, 0)?;
+    let seed = parse_seed(&a, 0)?;
     let mut atom_type = 1;
     let mut density = None;
     let mut radius = None;
@@ -131,6 +133,7 @@ pub fn new(_: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix
         template: ParticleTemplate {
             id: h.id.clone(),
             group_bit: h.group_bit,
+            seed,
             atom_type,
             radius,
             density,
