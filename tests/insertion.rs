@@ -271,6 +271,14 @@ fn a_region_too_small_warns_and_inserts_what_fits() {
         w6 >= w1 && (w6 - l6).abs() <= 0.2 * l6,
         "step 6: {w6} vs {l6}"
     );
+    // Insertion steps 1 and 6 rebuild the neighbour list.
+    assert_eq!(
+        lines_with(&run.stdout, "Neighbor list builds"),
+        lines_with(
+            &reference("insertion_pack", "log.insertion_pack"),
+            "Neighbor list builds"
+        )
+    );
     let (l3, w3) = (liggghts[1][4], ours[1][4]);
     assert!((w3 - l3).abs() <= 0.05 * l3, "0.7: {w3} vs LIGGGHTS {l3}");
     assert!(run
@@ -347,6 +355,17 @@ fn insertion_steps_groups_and_messages_match_liggghts() {
     assert_eq!(
         lines_with(&run.log, " - a total"),
         lines_with(&log, " - a total")
+    );
+    // Every insertion step rebuilds the neighbour list, also when nothing is inserted: 134
+    // steps of ins1 (3, 6, ..., 402) and 50, 250, 350 of ins2 (150 coincides); the slow
+    // particles never trigger a rebuild themselves.
+    assert_eq!(
+        lines_with(&run.log, "Neighbor list builds"),
+        ["Neighbor list builds = 0", "Neighbor list builds = 137"]
+    );
+    assert_eq!(
+        lines_with(&run.log, "Neighbor list builds"),
+        lines_with(&log, "Neighbor list builds")
     );
     // On the screen (not in the log): the region line, and "  (mass rate" instead of ", (".
     assert!(run

@@ -24,7 +24,7 @@ impl Stages {
     pub const END_OF_STEP: Stages = Stages(8);
     /// After the first half of integration, before the neighbour check (LIGGGHTS's
     /// pre_exchange): particle insertion. Particles added here are announced to every fix
-    /// ([`Fix::grow`]) and force a neighbour-list rebuild in the same step.
+    /// ([`Fix::grow`]); a fix may force a neighbour-list rebuild in the same step.
     pub const PRE_EXCHANGE: Stages = Stages(16);
 
     /// Whether `other`'s stages are all included.
@@ -123,8 +123,11 @@ pub trait Fix: Send {
     /// First half of the step (velocity Verlet: half kick and drift).
     fn initial_integrate(&mut self, _ctx: &mut StepContext) {}
 
-    /// Before the neighbour check ([`Stages::PRE_EXCHANGE`]): may append particles.
-    fn pre_exchange(&mut self, _ctx: &mut StepContext) {}
+    /// Before the neighbour check ([`Stages::PRE_EXCHANGE`]): may append particles. Returns
+    /// whether the neighbour list must be rebuilt in this step.
+    fn pre_exchange(&mut self, _ctx: &mut StepContext) -> bool {
+        false
+    }
 
     /// After the pair forces.
     fn post_force(&mut self, _ctx: &mut StepContext) {}

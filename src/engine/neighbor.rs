@@ -73,6 +73,8 @@ pub struct NeighborState {
     pub builds: u64,
     /// Builds triggered at the first step they were allowed: the list may have been stale.
     pub dangerous: u64,
+    /// A fix asked for a rebuild at this step (insertion).
+    forced: bool,
 }
 
 /// What the per-step neighbour check found.
@@ -92,6 +94,12 @@ impl NeighborState {
         self.x_hold.clear();
         self.x_hold.extend_from_slice(&p.x);
         self.ago = 0;
+        self.forced = false;
+    }
+
+    /// Makes the next check rebuild, whatever `delay`, `every` and `once` say.
+    pub fn force_rebuild(&mut self) {
+        self.forced = true;
     }
 
     /// Whether the list was built for another set of particles (added or removed since).
@@ -100,12 +108,12 @@ impl NeighborState {
     }
 
     /// Called once per step after the first half of integration: decides whether to rebuild.
-    /// The displacement test also catches non-finite positions. A list built for another
-    /// number of particles (insertion added some) is rebuilt at once, whatever `delay`,
-    /// `every` and `once` say.
+    /// The displacement test also catches non-finite positions. A forced rebuild, or a list
+    /// built for another number of particles (insertion added some), happens at once,
+    /// whatever `delay`, `every` and `once` say.
     pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
         self.ago += 1;
-        if self.is_stale(p) {
+        if self.forced || self.is_stale(p) {
             self.builds += 1;
             return Check::Rebuild;
         }

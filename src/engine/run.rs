@@ -352,12 +352,13 @@ impl Simulation {
     }
 
     /// Calls every fix that acts in `stage`, in definition order; in set-up, every fix's
-    /// `setup` instead.
-    fn stage(&mut self, stage: Stages, setup: bool, out: &mut dyn RunOutput) {
+    /// `setup` instead. Returns whether a pre_exchange fix asked for a neighbour rebuild.
+    fn stage(&mut self, stage: Stages, setup: bool, out: &mut dyn RunOutput) -> bool {
         let cut = self.cut_neigh_max();
         let domain = self.domain.as_ref().expect("checked by run");
         let mut warnings = Vec::new();
         let mut messages = Vec::new();
+        let mut reneighbor = false;
         for fix in &mut self.fixes {
             if !setup && !fix.stages().contains(stage) {
                 continue;
@@ -382,7 +383,7 @@ impl Simulation {
             if stage == Stages::INITIAL_INTEGRATE {
                 fix.initial_integrate(&mut ctx);
             } else if stage == Stages::PRE_EXCHANGE {
-                fix.pre_exchange(&mut ctx);
+                reneighbor |= fix.pre_exchange(&mut ctx);
             } else if stage == Stages::POST_FORCE {
                 fix.post_force(&mut ctx);
             } else if stage == Stages::FINAL_INTEGRATE {
@@ -397,15 +398,19 @@ impl Simulation {
         for w in warnings {
             out.warn(w);
         }
+        reneighbor
     }
 
     /// The pre_exchange stage (insertion). Particles appended there are announced to the
-    /// fixes; the neighbour list then no longer matches the particles
-    /// ([`super::neighbor::NeighborState::is_stale`]), so the check that follows rebuilds it
-    /// whatever `delay`, `every` and `once` say, as LIGGGHTS reneighbours on insertion steps.
+    /// fixes. A fix that asks for it (an insertion step, inserting or not, as LIGGGHTS's
+    /// `next_reneighbor`) forces a neighbour rebuild in the check that follows, whatever
+    /// `delay`, `every` and `once` say; so does a list built for fewer particles
+    /// ([`super::neighbor::NeighborState::is_stale`]).
     fn pre_exchange(&mut self, out: &mut dyn RunOutput) {
         let before = self.particles.len();
-        self.stage(Stages::PRE_EXCHANGE, false, out);
+        if self.stage(Stages::PRE_EXCHANGE, false, out) {
+            self.neighbor_state.force_rebuild();
+        }
         if self.particles.len() != before {
             self.particles_added();
         }

@@ -861,9 +861,11 @@ impl<T: Target> Fix for Insertion<T> {
         Ok(())
     }
 
-    fn pre_exchange(&mut self, ctx: &mut StepContext) {
+    /// At an insertion step: inserts and asks for a neighbour rebuild (LIGGGHTS rebuilds at
+    /// every insertion step, also when nothing is inserted).
+    fn pre_exchange(&mut self, ctx: &mut StepContext) -> bool {
         if !self.ins.due(ctx.step) {
-            return;
+            return false;
         }
         let wanted = self.target.wanted(&mut self.ins, ctx.particles);
         if wanted == 0 {
@@ -874,6 +876,7 @@ impl<T: Target> Fix for Insertion<T> {
         }
         self.ins.next_step = (self.ins.insert_every > 0 && self.target.more(&self.ins))
             .then(|| ctx.step + self.ins.insert_every as i64);
+        true
     }
 
     /// `f_ID[1]`: particles inserted so far; `f_ID[2]`: their mass.
