@@ -428,17 +428,6 @@ pub fn missing(a: &Args, message: impl Into<String>) -> Diagnostic {
     Diagnostic::error(message).at(loc, width)
 }
 
-/// What one insertion step did.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Batch {
-    /// Particles asked for.
-    pub wanted: u64,
-    /// Particles inserted.
-    pub count: u64,
-    /// Their mass.
-    pub mass: f64,
-}
-
 /// The shared part of an insertion fix: settings, the region, the generator and the
 /// counters. The plain `pub` fields after `insert_every` are the state a restart needs.
 pub struct Inserter {
@@ -590,9 +579,9 @@ impl Inserter {
         self.next_step.is_some_and(|s| step >= s)
     }
 
-    /// Inserts up to `wanted` particles (fewer when they do not fit), reports them, and
-    /// returns what was done.
-    pub fn insert(&mut self, wanted: u64, ctx: &mut StepContext) -> Batch {
+    /// Inserts about `wanted` particles (exactly `wanted` with `random_distribute exact`;
+    /// fewer when they do not fit) and reports them.
+    pub fn insert(&mut self, wanted: u64, ctx: &mut StepContext) {
         let kinds = self.distribution.batch(wanted, self.split);
         let domain = ctx.domain;
         let p = &mut *ctx.particles;
@@ -607,11 +596,8 @@ impl Inserter {
         let budget = kinds.len() as u64 * self.maxattempt;
         let mut tries = 0;
         let mut next_id = p.max_id() + 1;
-        let mut batch = Batch {
-            wanted: kinds.len() as u64,
-            count: 0,
-            mass: 0.0,
-        };
+        let wanted = kinds.len() as u64;
+        let (mut count, mut mass) = (0, 0.0);
         let tenth = kinds.len() / 10;
         'particles: for (n, k) in kinds.into_iter().enumerate() {
             if self.verbose && self.overlapcheck && tenth > 0 && n % tenth == 0 {
@@ -648,17 +634,17 @@ impl Inserter {
             p.mask[i] |= self.group_bits | t.group_bit;
             p.v[i] = self.velocity.sample(&mut self.random);
             p.omega[i] = self.omega;
-            batch.count += 1;
-            batch.mass += p.mass[i];
+            count += 1;
+            mass += p.mass[i];
         }
-        self.inserted += batch.count;
-        self.inserted_mass += batch.mass;
+        self.inserted += count;
+        self.inserted_mass += mass;
         if self.verbose {
             ctx.messages.push(Message::both(format!(
                 "INFO: Particle insertion {}: inserted {} particle templates (mass {}) at step {}",
                 self.id,
-                batch.count,
-                format_e(batch.mass, 6),
+                count,
+                format_e(mass, 6),
                 ctx.step
             )));
             ctx.messages.push(Message::both(format!(
@@ -667,16 +653,15 @@ impl Inserter {
                 format_e(self.inserted_mass, 6)
             )));
         }
-        if batch.count < batch.wanted {
+        if count < wanted {
             ctx.warnings.push(
                 Diagnostic::warning(format!(
                     "fix {}: less insertions than requested at step {}: {} of {} particles fit in region {}",
-                    self.id, ctx.step, batch.count, batch.wanted, self.region_id
+                    self.id, ctx.step, count, wanted, self.region_id
                 ))
                 .hint("the region is too full for more non-overlapping particles; enlarge it, insert fewer, or raise maxattempt"),
             );
         }
-        batch
     }
 
     /// A random point of the region (the whole sphere inside for `all_in`), or `None` if
@@ -886,5 +871,48 @@ impl<T: Target> Fix for Insertion<T> {
             2 => Some(self.ins.inserted_mass),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Mean and sample variance of the x components of `n` velocities.
+    fn moments(v: &Velocity, n: usize) -> (f64, f64, f64, f64) {
+        let mut r = ParkMiller::new(32_452_867);
+        let xs: Vec<f64> = (0..n).map(|_| v.sample(&mut r).x).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+        let lo = xs.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (mean, var, lo, hi)
+    }
+
+    /// `vel uniform 1 .. 0.5 ..` spans [0.5, 1.5] (variance a^2/3 = 1/12), `vel gaussian
+    /// 1 .. 0.5 ..` has deviation 0.5; means and variances within 4 standard errors
+    /// (`sd/sqrt(n)`; `var sqrt((kappa - 1)/n)` with kurtosis 1.8 resp. 3).
+    #[test]
+    fn velocities_have_the_mean_and_spread_asked_for() {
+        let n = 100_000;
+        let root = (n as f64).sqrt();
+        let v = Velocity::Uniform(Vec3::new(1.0, 0.0, 0.0), Vec3::repeat(0.5));
+        let (mean, var, lo, hi) = moments(&v, n);
+        let var_u: f64 = 0.25 / 3.0;
+        assert!((mean - 1.0).abs() < 4.0 * var_u.sqrt() / root, "{mean}");
+        assert!(
+            (var - var_u).abs() < 4.0 * var_u * 0.8f64.sqrt() / root,
+            "{var}"
+        );
+        assert!(lo >= 0.5 && hi <= 1.5 && lo < 0.501 && hi > 1.499);
+        let v = Velocity::Gaussian(Vec3::new(1.0, 0.0, 0.0), Vec3::repeat(0.5));
+        let (mean, var, _, _) = moments(&v, n);
+        assert!((mean - 1.0).abs() < 4.0 * 0.5 / root, "{mean}");
+        assert!(
+            (var - 0.25).abs() < 4.0 * 0.25 * 2.0f64.sqrt() / root,
+            "{var}"
+        );
+        let v = Velocity::Constant(Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(v.sample(&mut ParkMiller::new(1)), Vec3::new(1.0, 2.0, 3.0));
     }
 }

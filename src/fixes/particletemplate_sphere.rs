@@ -11,7 +11,7 @@
 //! accepted and has no effect. Repeated keywords: the last one counts. Inserted particles
 //! join the template's group.
 
-use super::insertion::parse_seed;
+use super::insertion::{missing, parse_seed};
 use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -120,15 +120,14 @@ pub fn new(_: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix
             }
         }
     }
-    let missing = |what: &str| {
-        let (loc, width) = a.end_loc();
-        crate::deck::diagnostic::Diagnostic::error(format!(
-            "particletemplate/sphere needs '{what} constant VALUE'"
-        ))
-        .at(loc, width)
+    let needs = |what: &str| {
+        missing(
+            &a,
+            format!("particletemplate/sphere needs '{what} constant VALUE'"),
+        )
     };
-    let density = density.ok_or_else(|| missing("density"))?;
-    let radius = radius.ok_or_else(|| missing("radius"))?;
+    let density = density.ok_or_else(|| needs("density"))?;
+    let radius = radius.ok_or_else(|| needs("radius"))?;
     Ok(Box::new(TemplateSphere {
         template: ParticleTemplate {
             id: h.id.clone(),
