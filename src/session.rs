@@ -12,7 +12,7 @@ use crate::deck::suggest::did_you_mean;
 use crate::deck::text::{logical_lines, LocatedText, LogicalLine};
 use crate::deck::variables::{Variable, Variables};
 use crate::deck::words::{split_words, strip_comment, Word};
-use crate::engine::Simulation;
+use crate::engine::{Report, Simulation};
 use crate::output::console::Console;
 use crate::output::dump::Dumps;
 use crate::output::thermo::Thermo;
@@ -342,7 +342,21 @@ impl Session {
             command: name,
             words: &words[1..],
         };
-        run(self, args).map_err(|d| {
+        let result = run(self, args);
+        for report in std::mem::take(&mut self.sim.reports) {
+            match report {
+                Report::Line(line) => {
+                    if let Some(text) = line.screen {
+                        self.console.screen_line(&text);
+                    }
+                    if let Some(text) = line.log {
+                        self.console.log_line(&text);
+                    }
+                }
+                Report::Warning(w) => self.warn(w),
+            }
+        }
+        result.map_err(|d| {
             if self.mode == Mode::Check {
                 self.unresolved.record(words);
             }

@@ -2,9 +2,9 @@
 
 pub mod accepted;
 pub mod atoms;
-pub mod dump;
 pub mod delete_atoms;
 pub mod displace_atoms;
+pub mod dump;
 pub mod group;
 pub mod modify;
 pub mod neighbor;

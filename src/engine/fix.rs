@@ -24,6 +24,10 @@ impl Stages {
     pub const FINAL_INTEGRATE: Stages = Stages(4);
     /// After the step is complete: checks, transport, output-side bookkeeping.
     pub const END_OF_STEP: Stages = Stages(8);
+    /// After the first half of integration, before the neighbour check (LIGGGHTS's
+    /// pre_exchange): particle insertion. Particles added here are announced to every fix
+    /// ([`Fix::grow`]); a fix may force a neighbour-list rebuild in the same step.
+    pub const PRE_EXCHANGE: Stages = Stages(16);
     /// Right after the first half of velocity Verlet, before the neighbour check: fixes that
     /// move particles directly (reflecting walls).
     pub const POST_INTEGRATE: Stages = Stages(32);
@@ -41,6 +45,35 @@ impl std::ops::BitOr for Stages {
     type Output = Stages;
     fn bitor(self, rhs: Stages) -> Stages {
         Stages(self.0 | rhs.0)
+    }
+}
+
+/// A line a fix prints (LIGGGHTS's `INFO:` lines), which LIGGGHTS sometimes words
+/// differently on the screen and in the log, or writes to one of them only.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Message {
+    /// The screen's line, if any.
+    pub screen: Option<String>,
+    /// The log's line, if any.
+    pub log: Option<String>,
+}
+
+impl Message {
+    /// The same line on the screen and in the log.
+    pub fn both(line: impl Into<String>) -> Self {
+        let line = line.into();
+        Message {
+            screen: Some(line.clone()),
+            log: Some(line),
+        }
+    }
+
+    /// A line for the screen only.
+    pub fn screen(line: impl Into<String>) -> Self {
+        Message {
+            screen: Some(line.into()),
+            log: None,
+        }
     }
 }
 
@@ -72,6 +105,9 @@ pub struct StepContext<'a> {
     /// Diagnostics raised during the step, reported by the run loop after the stage: warnings
     /// are printed, an error stops the run.
     pub warnings: &'a mut Vec<Diagnostic>,
+    /// Lines for the screen and the log (LIGGGHTS's `INFO:` lines), printed by the run loop
+    /// after the stage, before the step's thermo output.
+    pub messages: &'a mut Vec<Message>,
 }
 
 /// Evaluates the deck variables that fixes take as `v_NAME` arguments. The simulation does
@@ -111,6 +147,12 @@ pub trait Fix: Send {
 
     /// First half of the step (velocity Verlet: half kick and drift).
     fn initial_integrate(&mut self, _ctx: &mut StepContext) {}
+
+    /// Before the neighbour check ([`Stages::PRE_EXCHANGE`]): may append particles. Returns
+    /// whether the neighbour list must be rebuilt in this step.
+    fn pre_exchange(&mut self, _ctx: &mut StepContext) -> bool {
+        false
+    }
 
     /// After every fix's `initial_integrate`, before the neighbour check.
     fn post_integrate(&mut self, _ctx: &mut StepContext) {}
@@ -154,4 +196,10 @@ pub trait Fix: Send {
 
     /// Called when particles are added at the end of the arrays (now `n` in all).
     fn grow(&mut self, _n: usize) {}
+
+    /// The concrete fix, for a fix that reads another one's definition (a particle
+    /// distribution reading its templates); `None` for fixes nobody reads.
+    fn as_any(&self) -> Option<&dyn std::any::Any> {
+        None
+    }
 }

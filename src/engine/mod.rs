@@ -9,6 +9,7 @@ pub mod lattice;
 pub mod neighbor;
 pub mod particles;
 pub mod query;
+pub mod random;
 pub mod run;
 pub mod stability;
 
@@ -32,6 +33,16 @@ pub enum Units {
     Si,
     /// cgs: cm, g, s, dyne, K.
     Cgs,
+}
+
+/// Something a command reported while it defined things (a fix printing its settings, a
+/// warning about a value), printed by the session once the command returns.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Report {
+    /// A line for the screen, the log or both.
+    Line(fix::Message),
+    /// A warning.
+    Warning(crate::deck::diagnostic::Diagnostic),
 }
 
 /// The engine state.
@@ -85,6 +96,8 @@ pub struct Simulation {
     pub pair: Option<run::PairStyle>,
     /// What happens to particles that leave through a fixed boundary.
     pub lost_policy: run::LostPolicy,
+    /// What the current command reported, for the session to print after it.
+    pub reports: Vec<Report>,
     /// When the session started, for `cpu`.
     started: Instant,
 }
@@ -116,6 +129,7 @@ impl Default for Simulation {
             computes: IndexMap::new(),
             pair: None,
             lost_policy: run::LostPolicy::Error,
+            reports: Vec::new(),
             started: Instant::now(),
         }
     }

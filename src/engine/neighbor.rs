@@ -73,6 +73,8 @@ pub struct NeighborState {
     pub builds: u64,
     /// Builds triggered at the first step they were allowed: the list may have been stale.
     pub dangerous: u64,
+    /// A fix asked for a rebuild at this step (insertion).
+    forced: bool,
 }
 
 /// What the per-step neighbour check found.
@@ -92,6 +94,12 @@ impl NeighborState {
         self.x_hold.clear();
         self.x_hold.extend_from_slice(&p.x);
         self.ago = 0;
+        self.forced = false;
+    }
+
+    /// Makes the next check rebuild, whatever `delay`, `every` and `once` say.
+    pub fn force_rebuild(&mut self) {
+        self.forced = true;
     }
 
     /// Whether the list was built for another set of particles (added or removed since).
@@ -112,13 +120,19 @@ impl NeighborState {
     }
 
     /// Called once per step after the first half of integration: decides whether to rebuild.
-    /// The displacement test also catches non-finite positions.
+    /// The displacement test also catches non-finite positions. A forced rebuild, or a list
+    /// built for another number of particles (insertion added some), happens at once,
+    /// whatever `delay`, `every` and `once` say.
     pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
         self.ago += 1;
+        if self.forced || self.is_stale(p) {
+            self.builds += 1;
+            return Check::Rebuild;
+        }
         if settings.once || self.ago < settings.delay || !self.ago.is_multiple_of(settings.every) {
             return first_not_finite(p).map_or(Check::Keep, Check::NotFinite);
         }
-        let decided = if !settings.check || self.x_hold.len() != p.len() {
+        let decided = if !settings.check {
             Check::Rebuild
         } else {
             let limit = 0.25 * settings.skin * settings.skin;

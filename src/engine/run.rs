@@ -2,12 +2,15 @@
 //! section 7): set-up, then per step
 //! 1. step += 1, fixes' initial_integrate (half kick + drift), then post_integrate
 //!    (reflecting walls);
-//! 2. neighbour check; on rebuild: periodic wrap, lost particles, shrink-wrap, new pair list;
-//! 3. forces cleared, fixes' pre_force (each fix's deck variables evaluated just before it,
+//! 2. fixes' pre_exchange (insertion); particles added there are announced to the fixes
+//!    ([`Simulation::particles_added`]) and make the neighbour list stale;
+//! 3. neighbour check (a stale list is always rebuilt); on rebuild: periodic wrap, lost
+//!    particles, shrink-wrap, new pair list;
+//! 4. forces cleared, fixes' pre_force (each fix's deck variables evaluated just before it,
 //!    see [`VariableSource`]), pair forces, fixes' post_force (gravity, walls) in definition
 //!    order;
-//! 4. fixes' final_integrate (half kick), end_of_step;
-//! 5. output when due.
+//! 5. fixes' final_integrate (half kick), end_of_step;
+//! 6. output when due.
 //!
 //! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
 //! current velocities and no history update, and warns about a timestep that is large for
@@ -17,7 +20,7 @@
 //! variables go through [`VariableSource`], so it knows nothing of the deck language.
 
 use super::domain::Boundary;
-use super::fix::{Stages, StepContext, VariableSource};
+use super::fix::{Message, Stages, StepContext, VariableSource};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
@@ -46,6 +49,8 @@ pub trait RunOutput {
     fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), Diagnostic>;
     /// Reports a warning.
     fn warn(&mut self, warning: Diagnostic);
+    /// Prints a fix's message (an `INFO:` line) on the screen and in the log now.
+    fn message(&mut self, message: &Message);
 }
 
 /// What LIGGGHTS lost particles do (`thermo_modify lost`).
@@ -153,6 +158,7 @@ impl Simulation {
             self.step += 1;
             self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
             self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
+            self.pre_exchange(out, vars)?;
             let t = Instant::now();
             match self.neighbor_state.check(&self.neighbor, &self.particles) {
                 Check::Keep => {}
@@ -251,6 +257,7 @@ impl Simulation {
         }
         let cut = self.cut_neigh_max();
         let mut warnings = Vec::new();
+        let mut messages = Vec::new();
         let mut failure = None;
         {
             let domain = self.domain.as_ref().expect("checked by run");
@@ -269,12 +276,16 @@ impl Simulation {
                     skin: self.neighbor.skin,
                     pair,
                     warnings: &mut warnings,
+                    messages: &mut messages,
                 };
                 if let Err(m) = fix.init(&mut ctx) {
                     failure = Some(fix_error(fix.as_ref(), &m));
                     break;
                 }
             }
+        }
+        for m in messages {
+            out.message(&m);
         }
         for w in warnings.drain(..) {
             out.warn(w);
@@ -388,15 +399,18 @@ impl Simulation {
     /// Calls every fix that acts in `stage`, in definition order; `Stages::NONE` in set-up
     /// calls every fix's `setup` instead. Before a fix's `pre_force` the variables it reads
     /// are evaluated. Warnings the fixes raise are reported; an error stops the run.
+    /// Returns whether a pre_exchange fix asked for a neighbour rebuild.
     fn stage(
         &mut self,
         stage: Stages,
         setup: bool,
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
-    ) -> Result<(), Diagnostic> {
+    ) -> Result<bool, Diagnostic> {
         let cut = self.cut_neigh_max();
         let mut warnings = Vec::new();
+        let mut messages = Vec::new();
+        let mut reneighbor = false;
         for k in 0..self.fixes.len() {
             let all = setup && stage == Stages::NONE;
             if !all && !self.fixes[k].stages().contains(stage) {
@@ -419,6 +433,7 @@ impl Simulation {
                 skin: self.neighbor.skin,
                 pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
                 warnings: &mut warnings,
+                messages: &mut messages,
             };
             if all {
                 fix.setup(&mut ctx);
@@ -428,6 +443,8 @@ impl Simulation {
                 fix.post_integrate(&mut ctx);
             } else if stage == Stages::PRE_FORCE {
                 fix.pre_force(&mut ctx);
+            } else if stage == Stages::PRE_EXCHANGE {
+                reneighbor |= fix.pre_exchange(&mut ctx);
             } else if stage == Stages::POST_FORCE {
                 fix.post_force(&mut ctx);
             } else if stage == Stages::FINAL_INTEGRATE {
@@ -436,13 +453,16 @@ impl Simulation {
                 fix.end_of_step(&mut ctx);
             }
         }
+        for m in messages {
+            out.message(&m);
+        }
         for w in warnings {
             if w.severity == Severity::Error {
                 return Err(w);
             }
             out.warn(w);
         }
-        Ok(())
+        Ok(reneighbor)
     }
 
     /// Evaluates the variables fix `k` reads at this step and hands it their values.
@@ -462,6 +482,26 @@ impl Simulation {
             .collect::<Result<Vec<_>, _>>()
             .map_err(|m| fix_error(self.fixes[k].as_ref(), &m))?;
         self.fixes[k].set_variables(values);
+        Ok(())
+    }
+
+    /// The pre_exchange stage (insertion). Particles appended there are announced to the
+    /// fixes. A fix that asks for it (an insertion step, inserting or not, as LIGGGHTS's
+    /// `next_reneighbor`) forces a neighbour rebuild in the check that follows, whatever
+    /// `delay`, `every` and `once` say; so does a list built for fewer particles
+    /// ([`super::neighbor::NeighborState::is_stale`]).
+    fn pre_exchange(
+        &mut self,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+    ) -> Result<(), Diagnostic> {
+        let before = self.particles.len();
+        if self.stage(Stages::PRE_EXCHANGE, false, out, vars)? {
+            self.neighbor_state.force_rebuild();
+        }
+        if self.particles.len() != before {
+            self.particles_added();
+        }
         Ok(())
     }
 

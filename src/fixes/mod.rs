@@ -4,8 +4,13 @@ pub mod addforce;
 pub mod check_timestep_gran;
 pub mod freeze;
 pub mod gravity;
+pub mod insert_pack;
+pub mod insert_rate_region;
+pub mod insertion;
 pub mod nve_limit;
 pub mod nve_sphere;
+pub mod particledistribution_discrete;
+pub mod particletemplate_sphere;
 pub mod property_global;
 pub mod setforce;
 pub mod viscous;
@@ -45,8 +50,34 @@ pub fn registry() -> Registry<FixCtor> {
         )
         .add("freeze", freeze::USAGE, freeze::new)
         .add("gravity", gravity::USAGE, gravity::new)
+        .add("insert/pack", insert_pack::USAGE, insert_pack::new)
+        .add(
+            "insert/rate/region",
+            insert_rate_region::USAGE,
+            insert_rate_region::new,
+        )
         .add("nve/limit", nve_limit::USAGE, nve_limit::new)
         .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)
+        .add(
+            "particledistribution/discrete",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_massbased,
+        )
+        .add(
+            "particledistribution/discrete/massbased",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_massbased,
+        )
+        .add(
+            "particledistribution/discrete/numberbased",
+            particledistribution_discrete::USAGE,
+            particledistribution_discrete::new_numberbased,
+        )
+        .add(
+            "particletemplate/sphere",
+            particletemplate_sphere::USAGE,
+            particletemplate_sphere::new,
+        )
         .add(
             "property/global",
             property_global::USAGE,
