@@ -9,24 +9,7 @@ mod thermo_table;
 
 use thermo_table::{close, tables};
 
-const HEAD: &str = "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 0.0 0.1 units box
-create_box 1 reg
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.0e-5
-";
+use common::HERTZ_BOX as HEAD;
 
 /// Six particles on the z axis (and one beside the last).
 const COLUMN: &str = "create_atoms 1 single 0.0 0.0 0.02 units box

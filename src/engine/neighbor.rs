@@ -73,6 +73,8 @@ pub struct NeighborState {
     pub builds: u64,
     /// Builds triggered at the first step they were allowed: the list may have been stale.
     pub dangerous: u64,
+    /// The neighbour cutoff (largest listed distance, length) at the last build.
+    pub cut_neigh_max: f64,
     /// A fix asked for a rebuild at this step (insertion).
     forced: bool,
 }

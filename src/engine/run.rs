@@ -351,6 +351,7 @@ impl Simulation {
             domain.shrink_wrap(&self.particles.x);
         }
         let cut = self.cut_neigh_max();
+        self.neighbor_state.cut_neigh_max = cut;
         let domain = self.domain.as_ref().expect("checked by run");
         if let Some(pair) = self.pair.as_mut() {
             let range = pair
@@ -407,7 +408,9 @@ impl Simulation {
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
     ) -> Result<bool, Diagnostic> {
-        let cut = self.cut_neigh_max();
+        // The cutoff of the last neighbour build: walls use it until the next one, as in
+        // LIGGGHTS, and it is not rescanned from the radii at every stage of every step.
+        let cut = self.neighbor_state.cut_neigh_max;
         let mut warnings = Vec::new();
         let mut messages = Vec::new();
         let mut reneighbor = false;

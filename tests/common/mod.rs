@@ -61,3 +61,25 @@ pub fn printed(run: &Run) -> Vec<&str> {
         .filter(|l| !l.starts_with("wetdem (Version"))
         .collect()
 }
+
+/// The start of a deck shared by the fix and compute tests: a 0.1 m box (f f f) with one
+/// material (Y 5e6, nu 0.45, e 0.5, mu 0.5), hertz contacts with tangential history,
+/// skin 0.002, dt 1e-5.
+pub const HERTZ_BOX: &str = "atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region reg block -0.05 0.05 -0.05 0.05 0.0 0.1 units box
+create_box 1 reg
+neighbor 0.002 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1.0e-5
+";
