@@ -67,6 +67,8 @@ impl NeighborSettings {
 pub struct NeighborState {
     /// Positions at the last build.
     x_hold: Vec<Vec3>,
+    /// Radii at the last build.
+    r_hold: Vec<f64>,
     /// Steps since the last build.
     pub ago: u64,
     /// Builds during the current run (the set-up build is not counted, as in LIGGGHTS).
@@ -91,6 +93,8 @@ impl NeighborState {
     pub fn built(&mut self, p: &Particles) {
         self.x_hold.clear();
         self.x_hold.extend_from_slice(&p.x);
+        self.r_hold.clear();
+        self.r_hold.extend_from_slice(&p.radius);
         self.ago = 0;
     }
 
@@ -103,12 +107,11 @@ impl NeighborState {
     /// the same particles, none moved more than half the skin since (`displace_atoms` and
     /// commands between runs may move them arbitrarily).
     pub fn covers(&self, settings: &NeighborSettings, p: &Particles) -> bool {
-        let limit = 0.25 * settings.skin * settings.skin;
         !self.is_stale(p)
-            && p.x
-                .iter()
-                .zip(&self.x_hold)
-                .all(|(x, hold)| (x - hold).norm_squared() <= limit)
+            && (0..p.len()).all(|i| {
+                let d2 = (p.x[i] - self.x_hold[i]).norm_squared();
+                !too_far(settings, d2, p.radius[i] - self.r_hold[i])
+            })
     }
 
     /// Called once per step after the first half of integration: decides whether to rebuild.
@@ -121,14 +124,13 @@ impl NeighborState {
         let decided = if !settings.check || self.x_hold.len() != p.len() {
             Check::Rebuild
         } else {
-            let limit = 0.25 * settings.skin * settings.skin;
             let mut moved = false;
             for (i, (x, hold)) in p.x.iter().zip(&self.x_hold).enumerate() {
                 let d2 = (x - hold).norm_squared();
                 if !d2.is_finite() {
                     return Check::NotFinite(i);
                 }
-                moved |= d2 > limit;
+                moved |= too_far(settings, d2, p.radius[i] - self.r_hold[i]);
             }
             if moved {
                 Check::Rebuild
@@ -143,6 +145,16 @@ impl NeighborState {
             }
         }
         decided
+    }
+}
+
+/// Whether a particle that moved by `sqrt(d2)` and grew by `growth` since the last build
+/// needs a rebuild: `d2 > (skin/2)^2`, or with growth `sqrt(d2) + growth > skin/2`.
+fn too_far(settings: &NeighborSettings, d2: f64, growth: f64) -> bool {
+    if growth > 0.0 {
+        d2.sqrt() + growth > 0.5 * settings.skin
+    } else {
+        d2 > 0.25 * settings.skin * settings.skin
     }
 }
 

@@ -1,5 +1,6 @@
 //! Fix styles: one file per style, registered by name in [`registry`].
 
+pub mod adapt;
 pub mod addforce;
 pub mod check_timestep_gran;
 pub mod freeze;
@@ -37,7 +38,8 @@ pub type FixCtor = fn(&mut Simulation, &FixHeader, Args) -> DeckResult<Box<dyn F
 /// The table of fix styles.
 pub fn registry() -> Registry<FixCtor> {
     let mut r: Registry<FixCtor> = Registry::new("fix style", "fix", liggghts_names::FIXES);
-    r.add("addforce", addforce::USAGE, addforce::new)
+    r.add("adapt", adapt::USAGE, adapt::new)
+        .add("addforce", addforce::USAGE, addforce::new)
         .add(
             "check/timestep/gran",
             check_timestep_gran::USAGE,

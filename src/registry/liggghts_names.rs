@@ -44,7 +44,6 @@ pub const COMMANDS: &[&str] = &[
 
 /// Fix styles.
 pub const FIXES: &[&str] = &[
-    "adapt",
     "ave/atom",
     "ave/correlate",
     "ave/euler",
