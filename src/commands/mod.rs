@@ -2,6 +2,7 @@
 
 pub mod accepted;
 pub mod atoms;
+pub mod data_file;
 pub mod delete_atoms;
 pub mod displace_atoms;
 pub mod group;
@@ -49,6 +50,8 @@ pub fn registry() -> Registry<CommandFn> {
         .add("region", "region ID STYLE ARGS... [side in|out] [units box|lattice]", setup::region)
         .add("lattice", "lattice STYLE SCALE [origin X Y Z] [orient D I J K] [spacing X Y Z] [a1|a2|a3 X Y Z] [basis X Y Z]", setup::lattice)
         .add("create_box", "create_box N REGION-ID", setup::create_box)
+        .add("read_data", "read_data FILE", data_file::read_data)
+        .add("write_data", "write_data FILE [pair ii|ij]", data_file::write_data)
         .add("create_atoms", "create_atoms TYPE single X Y Z | box | region REGION-ID [units box|lattice]", atoms::create_atoms)
         .add("set", "set atom|type|group|region ID KEYWORD VALUE ...", atoms::set)
         .add("velocity", "velocity GROUP set VX VY VZ | zero linear | ramp VDIM VLO VHI DIM CLO CHI [units box|lattice] [sum yes|no]", atoms::velocity)

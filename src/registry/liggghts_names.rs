@@ -26,7 +26,6 @@ pub const COMMANDS: &[&str] = &[
     "orient",
     "origin",
     "partition",
-    "read_data",
     "read_dump",
     "read_restart",
     "replicate",
@@ -37,7 +36,6 @@ pub const COMMANDS: &[&str] = &[
     "shell",
     "soft_particles",
     "undump",
-    "write_data",
     "write_dump",
     "write_restart",
 ];
