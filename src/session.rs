@@ -59,6 +59,8 @@ struct Unresolved {
     pair: bool,
     /// Some fix failed: per-particle properties it would have created are missing.
     fix: bool,
+    /// `soft_particles` / `hard_particles` failed: the material limits it lifts still apply.
+    material_limits: bool,
     /// Errors already shown (place and message): a loop repeats them.
     shown: std::collections::HashSet<(Option<Loc>, String)>,
 }
@@ -74,6 +76,7 @@ impl Unresolved {
             }
             "atom_style" | "create_box" | "read_data" | "read_restart" => self.domain = true,
             "pair_style" => self.pair = true,
+            "soft_particles" | "hard_particles" => self.material_limits = true,
             _ => {}
         }
     }
@@ -88,6 +91,8 @@ impl Unresolved {
             || (self.domain && (m.contains("needs the box") || m.contains("needs an atom style")))
             || (self.pair && m.contains("needs a pair style"))
             || (self.fix && m.contains("no per-particle property"))
+            || (self.material_limits
+                && (m.contains("'soft_particles yes'") || m.contains("'hard_particles yes'")))
     }
 }
 

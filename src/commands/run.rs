@@ -4,6 +4,7 @@
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::format_g;
+use crate::deck::source::SourceMap;
 use crate::deck::variables::Variables;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
 use crate::engine::Simulation;
@@ -11,12 +12,15 @@ use crate::output::console::Console;
 use crate::output::thermo::Thermo;
 use crate::session::{Mode, Session};
 
-/// Prints what a run reports: thermo lines and warnings.
+/// Prints what a run reports: thermo lines, and warnings as they happen (so that in the log
+/// they stand before the thermo line of their step, as in LIGGGHTS's).
 struct Printer<'a> {
     console: &'a mut Console,
     thermo: &'a Thermo,
     vars: &'a Variables,
-    warnings: Vec<Diagnostic>,
+    sources: &'a SourceMap,
+    /// Warnings printed.
+    warned: usize,
 }
 
 impl RunOutput for Printer<'_> {
@@ -34,7 +38,8 @@ impl RunOutput for Printer<'_> {
     }
 
     fn warn(&mut self, warning: Diagnostic) {
-        self.warnings.push(warning);
+        self.console.diagnostic(&warning.render(self.sources));
+        self.warned += 1;
     }
 }
 
@@ -77,21 +82,16 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
         console: &mut s.console,
         thermo: &s.thermo,
         vars: &s.vars,
-        warnings: Vec::new(),
+        sources: &s.sources,
+        warned: 0,
     };
     if s.mode == Mode::Check {
         let checked = s.sim.check_run(&mut printer, &s.vars);
-        let warnings = std::mem::take(&mut printer.warnings);
-        for w in warnings {
-            s.warn(w);
-        }
-        return checked;
+        s.warning_count += printer.warned;
+        return checked.map_err(Diagnostic::while_running);
     }
     let result = s.sim.run(RunOptions { steps, pre }, &mut printer, &s.vars);
-    let warnings = std::mem::take(&mut printer.warnings);
-    for w in warnings {
-        s.warn(w);
-    }
+    s.warning_count += printer.warned;
     let summary = result.map_err(Diagnostic::while_running)?;
     if post {
         print_summary(s, &summary);

@@ -3,8 +3,9 @@
 //! per input: a global scalar `c_ID` for one input, a global vector `c_ID[1..n]` for n.
 //!
 //! Inputs: `x y z vx vy vz fx fy fz`; `c_ID` / `c_ID[N]` (a per-atom vector / column N of a
-//! per-atom array of a compute); `f_ID` / `f_ID[N]` (a per-particle property created by a
-//! fix, its component N counted from 1); `v_NAME` (an atom-style variable).
+//! per-atom array of a compute); `f_NAME` / `f_NAME[K]` (a per-particle property created by
+//! a fix, component K counted from 0 as LIGGGHTS's tutorials write `f_heatFlux[0]`);
+//! `v_NAME` (an atom-style variable).
 //!
 //! `sum` adds the values in particle order; `ave` divides the sum by the number of group
 //! particles (0 for an empty group); `min` / `max` start from +1e20 / -1e20 (so an empty group
@@ -58,16 +59,20 @@ pub struct Reduce {
     replace: Vec<(usize, usize)>,
 }
 
-/// Splits `c_ID[N]` into `ID` and `Some(N)`.
-fn reference(word: &Word, rest: &str) -> DeckResult<(String, Option<usize>)> {
+/// Splits `c_ID[N]` into `ID` and `Some(N)`, N at least `first`.
+fn reference(word: &Word, rest: &str, first: usize) -> DeckResult<(String, Option<usize>)> {
     match rest.split_once('[') {
         None => Ok((rest.to_string(), None)),
         Some((id, index)) => index
             .strip_suffix(']')
             .and_then(|n| n.parse::<usize>().ok())
-            .filter(|&n| n >= 1)
+            .filter(|&n| n >= first)
             .map(|n| (id.to_string(), Some(n)))
-            .ok_or_else(|| word.error("the index must be a positive integer in brackets")),
+            .ok_or_else(|| {
+                word.error(format!(
+                    "the index must be an integer of at least {first} in brackets"
+                ))
+            }),
     }
 }
 
@@ -108,7 +113,7 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
                 dim: k % 3,
             }
         } else if let Some(rest) = text.strip_prefix("c_") {
-            let (id, column) = reference(word, rest)?;
+            let (id, column) = reference(word, rest, 1)?;
             let compute = sim.computes.get(&id).ok_or_else(|| {
                 word.error(format!(
                     "compute ID '{id}' does not exist{}",
@@ -140,7 +145,7 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
                 _ => Input::Compute { id, column },
             }
         } else if let Some(rest) = text.strip_prefix("f_") {
-            let (name, index) = reference(word, rest)?;
+            let (name, index) = reference(word, rest, 0)?;
             let props = &sim.particles.properties;
             let column = props.get(&name).ok_or_else(|| {
                 word.error(format!(
@@ -150,12 +155,13 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
             })?;
             let k = match index {
                 None if column.width == 1 => 0,
-                Some(n) if n <= column.width => n - 1,
+                Some(k) if k < column.width => k,
                 _ => {
                     return Err(word.error(format!(
-                        "property {name} has {} component(s): write f_{name} for one, \
-                         f_{name}[N] with N from 1 for several",
-                        column.width
+                        "property {name} has {} component(s), indexed from 0: f_{name}[0] .. \
+                         f_{name}[{}]",
+                        column.width,
+                        column.width - 1
                     )))
                 }
             };

@@ -40,7 +40,8 @@ pub struct Simulation {
     pub units: Units,
     /// 2 or 3 (`dimension`).
     pub dimension: u8,
-    /// Timestep size in time units (`timestep`).
+    /// Timestep size in time units (`timestep`); LIGGGHTS starts from 1e-8 in units si and
+    /// cgs (observed: `print "${dt}"` without a timestep command).
     pub dt: f64,
     /// Current step number.
     pub step: i64,
@@ -94,7 +95,7 @@ impl Default for Simulation {
         Simulation {
             units: Units::Si,
             dimension: 3,
-            dt: 1.0e-5,
+            dt: 1.0e-8,
             step: 0,
             time_origin: 0.0,
             time_origin_step: 0,

@@ -100,6 +100,9 @@ impl Fix for CheckTimestepGran {
         let pair = ctx
             .pair
             .ok_or("needs a granular pair style (pair_style gran ...)")?;
+        // Checks the materials now rather than at the first check; the speed floor of 1
+        // makes the Hertz time (and so the pair model's Young's modulus) part of the check
+        // even when nothing moves yet.
         time_scales(
             ctx.particles,
             self.group_bit,
