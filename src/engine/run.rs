@@ -388,10 +388,13 @@ impl Simulation {
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
     ) -> Result<(), Diagnostic> {
+        let all = setup && stage == Stages::NONE;
+        if !all && !self.fixes.iter().any(|f| f.stages().contains(stage)) {
+            return Ok(());
+        }
         let cut = self.cut_neigh_max();
         let mut warnings = Vec::new();
         for k in 0..self.fixes.len() {
-            let all = setup && stage == Stages::NONE;
             if !all && !self.fixes[k].stages().contains(stage) {
                 continue;
             }
