@@ -375,7 +375,7 @@ pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
         "set" => {
             let mut components = [None; 3];
             for (d, c) in components.iter_mut().enumerate() {
-                if a.words[2 + d].text != "NULL" {
+                if a.word(2 + d, ["vx", "vy", "vz"][d])?.text != "NULL" {
                     *c = Some(a.f64(2 + d, ["vx", "vy", "vz"][d])? * scale[d]);
                 }
             }

@@ -133,11 +133,23 @@ impl Domain {
     }
 
     /// Wraps a position into the box across periodic dimensions, counting image crossings.
+    /// One period at a time (exact for particles that crossed a face); a position many
+    /// periods away is first moved by a whole number of periods, and one too far for the
+    /// image counters (or not finite) is left where it is.
     pub fn wrap(&self, x: &mut Vec3, image: &mut [i32; 3]) {
         let l = self.lengths();
         for d in 0..3 {
-            if !self.periodic(d) {
+            if !self.periodic(d) || !x[d].is_finite() {
                 continue;
+            }
+            let periods = ((x[d] - self.lo[d]) / l[d]).floor();
+            if periods.abs() > 2.0 {
+                let shifted = image[d] as f64 + periods;
+                if shifted.abs() >= i32::MAX as f64 {
+                    continue;
+                }
+                x[d] -= periods * l[d];
+                image[d] = shifted as i32;
             }
             while x[d] >= self.hi[d] {
                 x[d] -= l[d];
