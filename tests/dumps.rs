@@ -18,6 +18,7 @@ create_atoms 1 single 0.2 0.5 0.6 units box
 set atom * diameter 0.1 density 1000
 velocity all set 1.0 0 0 units box
 set atom 2 vz -0.5
+timestep 1e-5
 fix integr all nve/sphere
 ";
 

@@ -109,9 +109,16 @@ fn thermo_rows(text: &str) -> Vec<Vec<f64>> {
             match values {
                 Some(v) if !v.is_empty() => rows.push(v),
                 _ => {
-                    inside = ["INFO", " - a total", "WARNING", "insertion: proc"]
-                        .iter()
-                        .any(|p| line.starts_with(p))
+                    inside = [
+                        "INFO",
+                        " - a total",
+                        "WARNING",
+                        "insertion: proc",
+                        "warning:",
+                        "  hint:",
+                    ]
+                    .iter()
+                    .any(|p| line.starts_with(p))
                 }
             }
         }

@@ -4,6 +4,7 @@
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::format_g;
+use crate::deck::source::SourceMap;
 use crate::deck::variables::Variables;
 use crate::engine::fix::Message;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
@@ -13,13 +14,16 @@ use crate::output::dump::Dumps;
 use crate::output::thermo::Thermo;
 use crate::session::{Mode, Session};
 
-/// Writes what a run reports: thermo lines, dump frames and warnings.
+/// Writes what a run reports: thermo lines, dump frames, and warnings as they happen (so that
+/// in the log they stand before the thermo line of their step, as in LIGGGHTS's).
 struct Printer<'a> {
     console: &'a mut Console,
     thermo: &'a Thermo,
     dumps: &'a mut Dumps,
     vars: &'a Variables,
-    warnings: Vec<Diagnostic>,
+    sources: &'a SourceMap,
+    /// Warnings printed.
+    warned: usize,
 }
 
 impl Printer<'_> {
@@ -53,7 +57,8 @@ impl RunOutput for Printer<'_> {
     }
 
     fn warn(&mut self, warning: Diagnostic) {
-        self.warnings.push(warning);
+        self.console.diagnostic(&warning.render(self.sources));
+        self.warned += 1;
     }
 
     fn message(&mut self, message: &Message) {
@@ -106,24 +111,20 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
         thermo: &s.thermo,
         dumps: &mut s.dumps,
         vars: &s.vars,
-        warnings: Vec::new(),
+        sources: &s.sources,
+        warned: 0,
     };
     if s.mode == Mode::Check {
         let checked = s
             .sim
             .check_run(&mut printer, &s.vars)
+            .map_err(Diagnostic::while_running)
             .and_then(|()| printer.dumps.check(printer.vars));
-        let warnings = std::mem::take(&mut printer.warnings);
-        for w in warnings {
-            s.warn(w);
-        }
+        s.warning_count += printer.warned;
         return checked;
     }
     let result = s.sim.run(RunOptions { steps, pre }, &mut printer, &s.vars);
-    let warnings = std::mem::take(&mut printer.warnings);
-    for w in warnings {
-        s.warn(w);
-    }
+    s.warning_count += printer.warned;
     let summary = result.map_err(Diagnostic::while_running)?;
     if post {
         print_summary(s, &summary);

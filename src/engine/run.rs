@@ -408,6 +408,10 @@ impl Simulation {
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
     ) -> Result<bool, Diagnostic> {
+        let all = setup && stage == Stages::NONE;
+        if !all && !self.fixes.iter().any(|f| f.stages().contains(stage)) {
+            return Ok(false);
+        }
         // The cutoff of the last neighbour build: walls use it until the next one, as in
         // LIGGGHTS, and it is not rescanned from the radii at every stage of every step.
         let cut = self.neighbor_state.cut_neigh_max;
@@ -415,7 +419,6 @@ impl Simulation {
         let mut messages = Vec::new();
         let mut reneighbor = false;
         for k in 0..self.fixes.len() {
-            let all = setup && stage == Stages::NONE;
             if !all && !self.fixes[k].stages().contains(stage) {
                 continue;
             }

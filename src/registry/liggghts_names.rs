@@ -24,7 +24,6 @@ pub const COMMANDS: &[&str] = &[
     "orient",
     "origin",
     "partition",
-    "read_data",
     "read_dump",
     "read_restart",
     "replicate",
@@ -34,14 +33,12 @@ pub const COMMANDS: &[&str] = &[
     "run_time",
     "shell",
     "soft_particles",
-    "write_data",
     "write_dump",
     "write_restart",
 ];
 
 /// Fix styles.
 pub const FIXES: &[&str] = &[
-    "adapt",
     "ave/atom",
     "ave/correlate",
     "ave/euler",
