@@ -304,12 +304,14 @@ impl WallHistory {
     }
 }
 
-/// `contact_area` of `fix wall/gran` (used by heat conduction; manual fix_wall_gran).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// `contact_area` of `fix wall/gran` and `fix heat/gran/conduction` (heat conduction;
+/// manual fix_wall_gran, fix_heat_gran_conduction).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum ContactArea {
     /// `overlap` (default): from the overlap.
+    #[default]
     Overlap,
-    /// `projection`: `π R²`.
+    /// `projection`: `π R²` (walls), `π max(R_i, R_j)²` (pairs).
     Projection,
     /// `constant A` (m²).
     Constant(f64),

@@ -6,7 +6,7 @@ use super::domain::Domain;
 use super::global_properties::GlobalProperties;
 use super::particles::Particles;
 use super::Simulation;
-use crate::contact::ForceField;
+use crate::contact::{ForceField, PairList};
 use crate::deck::diagnostic::Diagnostic;
 
 /// The stages of a time step a fix can act in, as a bit set.
@@ -102,6 +102,11 @@ pub struct StepContext<'a> {
     pub skin: f64,
     /// The pair style's contact model, once a run has built it.
     pub pair: Option<&'a dyn ForceField>,
+    /// The pair style's neighbour list (read-only), as the last pair force pass left it:
+    /// fixes that act on contacts (heat conduction) loop over it after the pair forces,
+    /// in list order, so that their sums follow LIGGGHTS's order. `None` without a pair
+    /// style.
+    pub pairs: Option<&'a PairList>,
     /// Diagnostics raised during the step, reported by the run loop after the stage: warnings
     /// are printed, an error stops the run.
     pub warnings: &'a mut Vec<Diagnostic>,

@@ -262,6 +262,7 @@ impl Simulation {
         {
             let domain = self.domain.as_ref().expect("checked by run");
             let pair = self.pair.as_ref().and_then(|p| p.field.as_deref());
+            let pairs = self.pair.as_ref().and_then(|p| p.list.as_ref());
             for fix in &mut self.fixes {
                 let mut ctx = StepContext {
                     particles: &mut self.particles,
@@ -275,6 +276,7 @@ impl Simulation {
                     cut_neigh_max: cut,
                     skin: self.neighbor.skin,
                     pair,
+                    pairs,
                     warnings: &mut warnings,
                     messages: &mut messages,
                 };
@@ -438,6 +440,7 @@ impl Simulation {
                 cut_neigh_max: cut,
                 skin: self.neighbor.skin,
                 pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
+                pairs: self.pair.as_ref().and_then(|p| p.list.as_ref()),
                 warnings: &mut warnings,
                 messages: &mut messages,
             };

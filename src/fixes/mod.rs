@@ -5,6 +5,7 @@ pub mod addforce;
 pub mod check_timestep_gran;
 pub mod freeze;
 pub mod gravity;
+pub mod heat;
 pub mod insert_pack;
 pub mod insert_rate_region;
 pub mod insertion;
@@ -52,6 +53,8 @@ pub fn registry() -> Registry<FixCtor> {
         )
         .add("freeze", freeze::USAGE, freeze::new)
         .add("gravity", gravity::USAGE, gravity::new)
+        .add("heat/gran", heat::USAGE, heat::new_alias)
+        .add("heat/gran/conduction", heat::USAGE, heat::new_conduction)
         .add("insert/pack", insert_pack::USAGE, insert_pack::new)
         .add(
             "insert/rate/region",

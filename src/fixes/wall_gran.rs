@@ -2,10 +2,13 @@
 //! (fix_wall_gran.html): a primitive wall (plane or cylinder) the particles collide with,
 //! using its own contact model and the material of atom type T. The contact law is the
 //! monomorphised kernel of [`crate::contact`]; the wall keeps one contact history per
-//! particle.
+//! particle. With `temperature T` (and `fix heat/gran`) it also exchanges heat with the
+//! particles touching it ([`crate::fixes::heat::wall`]).
 
+use super::heat::wall::WallHeat;
 use super::FixHeader;
 use crate::contact::wall::{ContactArea, WallGranSpec, WallHistory};
+use crate::deck::diagnostic::Diagnostic;
 use crate::contact::{self, ForceField};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
@@ -13,7 +16,7 @@ use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::Simulation;
 
 /// The expected form.
-pub const USAGE: &str = "fix ID group wall/gran model M [tangential T] [cohesion C] [rolling_friction R] primitive type T xplane|yplane|zplane POS | xcylinder|ycylinder|zcylinder R C1 C2 [shear x|y|z V] [model keywords]";
+pub const USAGE: &str = "fix ID group wall/gran model M [tangential T] [cohesion C] [rolling_friction R] primitive type T xplane|yplane|zplane POS | xcylinder|ycylinder|zcylinder R C1 C2 [shear x|y|z V] [temperature T] [contact_area overlap|projection|constant A] [model keywords]";
 
 /// A granular primitive wall.
 pub struct WallGran {
@@ -23,6 +26,8 @@ pub struct WallGran {
     /// Built at each run's set-up from the current material properties.
     field: Option<Box<dyn ForceField>>,
     history: WallHistory,
+    /// Heat exchange with the particles, with `temperature T >= 0`.
+    heat: Option<WallHeat>,
 }
 
 /// Parses the fix.
@@ -34,17 +39,17 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
             .hint("create the box first with create_box"));
     }
     let spec = WallGranSpec::parse(a, sim.ntypes)?;
-    if spec.temperature.is_some() || spec.contact_area != ContactArea::Overlap {
-        return Err(a.command.error(
-            "not supported yet: fix wall/gran temperature and contact_area (heat conduction)",
-        ));
-    }
+    let heat = spec
+        .temperature
+        .is_some_and(|t| t >= 0.0)
+        .then(WallHeat::default);
     Ok(Box::new(WallGran {
         id: h.id.clone(),
         group_bit: h.group_bit,
         spec,
         field: None,
         history: WallHistory::new(0, sim.particles.len()),
+        heat,
     }))
 }
 
@@ -69,7 +74,24 @@ impl Fix for WallGran {
             self.history = field.new_wall_history(ctx.particles.len());
         }
         self.field = Some(field);
+        if let (Some(heat), Some(t)) = (self.heat.as_mut(), self.spec.temperature) {
+            heat.init(t, self.spec.contact_area, ctx)?;
+        } else if self.spec.contact_area != ContactArea::Overlap {
+            ctx.warnings.push(Diagnostic::warning(format!(
+                "fix {} (wall/gran): contact_area has no effect without a wall temperature                  >= 0 (it is the area of wall heat conduction)",
+                self.id
+            )));
+        }
         Ok(())
+    }
+
+    /// The set-up force pass; the heat exchange is switched on after it (see
+    /// [`crate::fixes::heat::wall`]).
+    fn setup(&mut self, ctx: &mut StepContext) {
+        self.post_force(ctx);
+        if let Some(heat) = self.heat.as_mut() {
+            heat.active = true;
+        }
     }
 
     fn post_force(&mut self, ctx: &mut StepContext) {
@@ -83,6 +105,9 @@ impl Fix for WallGran {
             ctx.dt,
             !ctx.setup,
         );
+        if let Some(heat) = &self.heat {
+            heat.exchange(ctx.particles, &self.spec.wall, self.group_bit);
+        }
     }
 
     fn reorder(&mut self, order: &[usize]) {

@@ -77,8 +77,6 @@ pub const FIXES: &[&str] = &[
     "enforce2d",
     "external",
     "fiber/spring/simple",
-    "heat/gran",
-    "heat/gran/conduction",
     "insert/stream",
     "lineforce",
     "liquidtransport/evaporation",

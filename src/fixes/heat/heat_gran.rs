@@ -1,0 +1,409 @@
+//! `fix ID group heat/gran/conduction initial_temperature T0 [contact_area overlap|
+//! constant A|projection] [area_correction yes|no] [store_contact_data yes|no]`, alias
+//! `heat/gran` (manual fix_heat_gran_conduction).
+//!
+//! Each particle has one uniform temperature `T` (K). Per step, as LIGGGHTS 3.8 does it
+//! (its fix plus the `transportequation/scalar` fix it creates):
+//! 1. initial_integrate: `heatFlux = 0` for every particle, `directionalHeatFlux = 0` for
+//!    the group;
+//! 2. post_force (definition order among the fixes, after the pair forces): for every
+//!    touching pair of the pair neighbour list (`r² < (R_i+R_j)²`) with at least one
+//!    partner in the group, `Q = h_c (T_j - T_i)` ([`super::conduction`]) is added to
+//!    `heatFlux_i` and subtracted from `heatFlux_j`, and `Q (x_i - x_j) / 2` is added to
+//!    the `directionalHeatFlux` of both (W m); walls with a temperature add their flows in
+//!    their own post_force;
+//! 3. final_integrate, for the group: `T += (heatFlux + heatSource) dt / (m c_p)`
+//!    (explicit Euler of `m c_p dT/dt = ΣQ + Q_source`), skipped where `|c_p| <= 1e-8`.
+//!
+//! Particles outside the group are adiabatic in LIGGGHTS's sense: their temperature never
+//! changes, but they still exchange heat with group particles they touch (the manual's
+//! wording). Run set-up computes no flux: `heatFlux` in the set-up output is what the last
+//! step left (0 before the first run).
+//!
+//! The global scalar `f_ID` is `Σ c_p m T` (J) over **all** particles, as LIGGGHTS sums it
+//! (the manual says "of the fix group").
+
+use super::conduction::{self, PAIR_MIN_CONDUCTIVITY, WALL_AREA_CORRECTION};
+use super::{
+    CONTACT_AREA, CONTACT_COUNT, DIRECTIONAL_HEAT_FLUX, HEAT_FLUX, HEAT_SOURCE, TEMP,
+    WALL_COEFFICIENT, WALL_TEMP,
+};
+use crate::contact::kernel::pair_delta;
+use crate::contact::wall::ContactArea;
+use crate::deck::args::Args;
+use crate::deck::diagnostic::{DeckResult, Diagnostic};
+use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::global_properties::{GlobalProperty, GlobalValue};
+use crate::engine::particles::Particles;
+use crate::engine::Simulation;
+use crate::fixes::FixHeader;
+
+/// The expected form.
+pub const USAGE: &str = "fix ID group heat/gran/conduction initial_temperature T0 [contact_area overlap|projection|constant A] [area_correction yes|no] [store_contact_data yes|no]";
+
+/// Heat capacities at or below this (J/(kg K)) leave the temperature unchanged
+/// (`fix_scalar_transport_equation.cpp`, `SMALL`).
+const MIN_CAPACITY: f64 = 1e-8;
+
+/// The fix.
+pub struct HeatGran {
+    id: String,
+    style: &'static str,
+    group_bit: u32,
+    area: ContactArea,
+    area_correction: bool,
+    store_contact_data: bool,
+    /// `thermalConductivity` per type (W/(m K)), read at each run's set-up.
+    conductivity: Vec<f64>,
+    /// `thermalCapacity` per type (J/(kg K)), read at each run's set-up.
+    capacity: Vec<f64>,
+    /// `area_correction yes`: overlap factors per type pair (row-major).
+    overlap_ratio: Vec<f64>,
+    ntypes: usize,
+}
+
+/// `heat/gran/conduction`.
+pub fn new_conduction(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix>> {
+    new(sim, h, a, "heat/gran/conduction")
+}
+
+/// `heat/gran`, the alias (same fix). Unlike LIGGGHTS, which ignores unknown keywords
+/// under this name, wetdem reports them.
+pub fn new_alias(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix>> {
+    new(sim, h, a, "heat/gran")
+}
+
+/// Parses the fix and creates the per-particle columns, so that `set ... property/atom
+/// Temp` works right after it (LIGGGHTS needs a `run 0` first).
+fn new(
+    sim: &mut Simulation,
+    h: &FixHeader,
+    a: Args,
+    style: &'static str,
+) -> DeckResult<Box<dyn Fix>> {
+    if let Some(other) = sim
+        .fixes
+        .iter()
+        .find(|f| f.style().starts_with("heat/gran") && f.id() != h.id)
+    {
+        return Err(a.command.error(format!(
+            "only one heat conduction fix may exist, and fix '{}' ({}) is one",
+            other.id(),
+            other.style()
+        )));
+    }
+    let first = a.word(0, "keyword 'initial_temperature'")?;
+    if first.as_str() != "initial_temperature" {
+        return Err(first
+            .error(format!(
+                "expected keyword 'initial_temperature', found '{}'",
+                first.text
+            ))
+            .expected(USAGE));
+    }
+    let t0 = liggghts_default_value(a.f64(1, "initial temperature T0")?);
+    let mut area = ContactArea::Overlap;
+    let mut area_correction = false;
+    let mut store_contact_data = false;
+    let mut i = 2;
+    while i < a.len() {
+        let keyword = a.choice(
+            i,
+            "keyword",
+            &["contact_area", "area_correction", "store_contact_data"],
+        )?;
+        match keyword {
+            "contact_area" => {
+                let mode = a.choice(
+                    i + 1,
+                    "contact area mode",
+                    &["overlap", "projection", "constant"],
+                )?;
+                area = match mode {
+                    "overlap" => ContactArea::Overlap,
+                    "projection" => ContactArea::Projection,
+                    _ => {
+                        let value = a.positive_f64(i + 2, "constant contact area (m²)")?;
+                        i += 1;
+                        ContactArea::Constant(value)
+                    }
+                };
+            }
+            "area_correction" => area_correction = a.yes_no(i + 1, "value of 'area_correction'")?,
+            _ => store_contact_data = a.yes_no(i + 1, "value of 'store_contact_data'")?,
+        }
+        i += 2;
+    }
+    if area_correction && area != ContactArea::Overlap {
+        let at = a
+            .words
+            .iter()
+            .find(|w| w.as_str() == "area_correction")
+            .expect("parsed above");
+        return Err(at.error(
+            "'area_correction yes' needs 'contact_area overlap' (it corrects the overlap)",
+        ));
+    }
+    let p = &mut sim.particles;
+    p.add_property(TEMP, 1, t0);
+    p.add_property(HEAT_FLUX, 1, 0.0);
+    p.add_property(HEAT_SOURCE, 1, 0.0);
+    p.add_property(DIRECTIONAL_HEAT_FLUX, 3, 0.0);
+    if store_contact_data {
+        for name in [CONTACT_AREA, CONTACT_COUNT, WALL_COEFFICIENT, WALL_TEMP] {
+            p.add_property(name, 1, 0.0);
+        }
+    }
+    if area_correction && style == "heat/gran/conduction" {
+        // Walls look for LIGGGHTS's correction table only when a fix of the full style
+        // name exists (its `n_fixes_style("heat/gran/conduction")`).
+        sim.global_properties.set(
+            WALL_AREA_CORRECTION,
+            GlobalProperty {
+                fix_id: h.id.clone(),
+                value: GlobalValue::Scalar(1.0),
+            },
+        );
+    }
+    Ok(Box::new(HeatGran {
+        id: h.id.clone(),
+        style,
+        group_bit: h.group_bit,
+        area,
+        area_correction,
+        store_contact_data,
+        conductivity: Vec::new(),
+        capacity: Vec::new(),
+        overlap_ratio: Vec::new(),
+        ntypes: 0,
+    }))
+}
+
+/// The value LIGGGHTS actually starts particles with: it passes `T0` on as text twice,
+/// first printed with `%f`, then with `%e`, so `T0` is rounded to 7 significant digits
+/// (`300.123456789` starts as `300.1235`; measured).
+fn liggghts_default_value(t0: f64) -> f64 {
+    let fixed: f64 = format!("{t0:.6}").parse().unwrap_or(t0);
+    format!("{fixed:.6e}").parse().unwrap_or(fixed)
+}
+
+/// Moves a column's values out of the particles for writing while others are read; put
+/// them back with [`restore`].
+fn take(p: &mut Particles, name: &str) -> Vec<f64> {
+    std::mem::take(&mut p.properties.get_mut(name).expect("created by the fix").values)
+}
+
+fn restore(p: &mut Particles, name: &str, values: Vec<f64>) {
+    p.properties.get_mut(name).expect("created by the fix").values = values;
+}
+
+fn values<'p>(p: &'p Particles, name: &str) -> &'p [f64] {
+    &p.properties.get(name).expect("created by the fix").values
+}
+
+impl HeatGran {
+    /// The conduction pass over the pair list (step 2 of the module documentation).
+    fn conduct(&self, ctx: &mut StepContext) {
+        let Some(pairs) = ctx.pairs else { return };
+        let p = &mut *ctx.particles;
+        let mut flux = take(p, HEAT_FLUX);
+        let mut directional = take(p, DIRECTIONAL_HEAT_FLUX);
+        let mut contact = self
+            .store_contact_data
+            .then(|| (take(p, CONTACT_AREA), take(p, CONTACT_COUNT)));
+        if let Some((area, count)) = contact.as_mut() {
+            area.fill(0.0);
+            count.fill(0.0);
+        }
+        let temp = values(p, TEMP);
+        for i in 0..pairs.owners() {
+            for k in pairs.range_of(i) {
+                let j = pairs.partner(k);
+                if p.mask[i] & self.group_bit == 0 && p.mask[j] & self.group_bit == 0 {
+                    continue;
+                }
+                let del = pair_delta(ctx.domain, &p.x[i], &p.x[j]);
+                let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
+                let (ri, rj) = (p.radius[i], p.radius[j]);
+                let radsum = ri + rj;
+                if rsq >= radsum * radsum {
+                    continue;
+                }
+                let (ti, tj) = (p.kind[i] as usize - 1, p.kind[j] as usize - 1);
+                let mut r = rsq.sqrt();
+                if self.area_correction {
+                    let overlap = (radsum - r) * self.overlap_ratio[ti * self.ntypes + tj];
+                    r = radsum - overlap;
+                }
+                let area = conduction::pair_area(self.area, ri, rj, r);
+                let (ki, kj) = (self.conductivity[ti], self.conductivity[tj]);
+                let hc = if ki < PAIR_MIN_CONDUCTIVITY || kj < PAIR_MIN_CONDUCTIVITY {
+                    0.0
+                } else {
+                    conduction::transfer_coefficient(ki, kj, area)
+                };
+                let q = (temp[j] - temp[i]) * hc;
+                flux[i] += q;
+                flux[j] -= q;
+                for (d, c) in [del.x, del.y, del.z].into_iter().enumerate() {
+                    let half = 0.5 * (q * c);
+                    directional[3 * i + d] += half;
+                    directional[3 * j + d] += half;
+                }
+                if let Some((areas, counts)) = contact.as_mut() {
+                    areas[i] += area;
+                    counts[i] += 1.0;
+                    areas[j] += area;
+                    counts[j] += 1.0;
+                }
+            }
+        }
+        restore(p, HEAT_FLUX, flux);
+        restore(p, DIRECTIONAL_HEAT_FLUX, directional);
+        if let Some((mut areas, counts)) = contact {
+            for (a, &n) in areas.iter_mut().zip(&counts) {
+                if n > 0.5 {
+                    *a /= n;
+                }
+            }
+            restore(p, CONTACT_AREA, areas);
+            restore(p, CONTACT_COUNT, counts);
+        }
+    }
+}
+
+impl Fix for HeatGran {
+    fn id(&self) -> &str {
+        &self.id
+    }
+
+    fn style(&self) -> &'static str {
+        self.style
+    }
+
+    fn stages(&self) -> Stages {
+        let stages = Stages::INITIAL_INTEGRATE | Stages::POST_FORCE | Stages::FINAL_INTEGRATE;
+        if self.store_contact_data {
+            stages | Stages::PRE_FORCE
+        } else {
+            stages
+        }
+    }
+
+    fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
+        let Some(pair) = ctx.pair else {
+            return Err("needs a granular pair style (pair_style gran ...)".into());
+        };
+        let needed_by = format!("fix {}", self.style);
+        let props = ctx.properties;
+        let n = ctx.ntypes;
+        let k = props
+            .per_type("thermalConductivity", n, &needed_by)
+            .map_err(|e| e.to_string())?;
+        if let Some(t) = k.iter().position(|&v| v < 0.0) {
+            return Err(format!(
+                "thermalConductivity must not be negative, found {} for type {}",
+                k[t],
+                t + 1
+            ));
+        }
+        self.conductivity = k[..n].to_vec();
+        self.capacity = props
+            .per_type("thermalCapacity", n, &needed_by)
+            .map_err(|e| e.to_string())?[..n]
+            .to_vec();
+        self.overlap_ratio = if self.area_correction {
+            conduction::area_correction(props, n, pair.stress_strain_exponent(), &needed_by)?
+        } else {
+            Vec::new()
+        };
+        self.ntypes = n;
+        Ok(())
+    }
+
+    /// LIGGGHTS's heat fixes have no set-up action: no flux is computed before the first
+    /// step of a run.
+    fn setup(&mut self, _ctx: &mut StepContext) {}
+
+    fn initial_integrate(&mut self, ctx: &mut StepContext) {
+        let p = &mut *ctx.particles;
+        let mut directional = take(p, DIRECTIONAL_HEAT_FLUX);
+        for (i, m) in p.mask.iter().enumerate() {
+            if m & self.group_bit != 0 {
+                directional[3 * i..3 * i + 3].fill(0.0);
+            }
+        }
+        restore(p, DIRECTIONAL_HEAT_FLUX, directional);
+        p.properties
+            .get_mut(HEAT_FLUX)
+            .expect("created by the fix")
+            .values
+            .fill(0.0);
+    }
+
+    fn pre_force(&mut self, ctx: &mut StepContext) {
+        for name in [WALL_COEFFICIENT, WALL_TEMP] {
+            if let Some(c) = ctx.particles.properties.get_mut(name) {
+                c.values.fill(0.0);
+            }
+        }
+    }
+
+    fn post_force(&mut self, ctx: &mut StepContext) {
+        self.conduct(ctx);
+    }
+
+    fn final_integrate(&mut self, ctx: &mut StepContext) {
+        let p = &mut *ctx.particles;
+        let mut temp = take(p, TEMP);
+        let flux = values(p, HEAT_FLUX);
+        let source = values(p, HEAT_SOURCE);
+        let mut trouble = None;
+        for i in 0..p.len() {
+            if p.mask[i] & self.group_bit == 0 {
+                continue;
+            }
+            let cp = self.capacity[p.kind[i] as usize - 1];
+            if cp.abs() > MIN_CAPACITY {
+                temp[i] += (flux[i] + source[i]) * ctx.dt / (p.mass[i] * cp);
+                if !temp[i].is_finite() && trouble.is_none() {
+                    trouble = Some(i);
+                }
+            }
+        }
+        if let Some(i) = trouble {
+            ctx.warnings.push(Diagnostic::error(format!(
+                "fix {} ({}): particle {} has a non-finite temperature {} at step {} \
+                 (heatFlux {}, heatSource {})",
+                self.id, self.style, p.id[i], temp[i], ctx.step, flux[i], source[i]
+            )).hint("the timestep is too large for the conduction (explicit Euler needs dt << m c_p / h_c), or a heat source is not finite"));
+        }
+        restore(p, TEMP, temp);
+    }
+
+    /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
+    /// has read the capacities.
+    fn scalar(&self, particles: &Particles) -> Option<f64> {
+        if self.capacity.is_empty() {
+            return None;
+        }
+        let temp = values(particles, TEMP);
+        let mut sum = 0.0;
+        for i in 0..particles.len() {
+            sum += self.capacity[particles.kind[i] as usize - 1] * particles.mass[i] * temp[i];
+        }
+        Some(sum)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn initial_temperature_is_rounded_as_liggghts_does() {
+        assert_eq!(liggghts_default_value(300.0), 300.0);
+        assert_eq!(liggghts_default_value(300.123456789), 300.1235);
+        assert_eq!(liggghts_default_value(273.15), 273.15);
+    }
+}
