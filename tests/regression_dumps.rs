@@ -1,4 +1,4 @@
-//! The mechanical LIGGGHTS regression decks (tests/regression/CASE, see its README), run end
+//! The mechanical and heat LIGGGHTS regression decks (tests/regression/CASE, see its README), run end
 //! to end by the wetdem binary in a temporary copy of the case folder; wetdem's dumps are
 //! compared with LIGGGHTS 3.8's:
 //!
@@ -346,6 +346,40 @@ fn cohesion_sjkr_matches_liggghts() {
     );
     assert!(rel_error(overlap, overlap_l, 0.0) <= 1e-6);
     assert!((cor - cor_l).abs() <= 1e-6);
+    compare_layout(case, dir.path(), 1e-6);
+}
+
+/// heat_two_spheres: two fixed spheres (no integrator) conducting through their contact.
+/// Tolerances (README): temperature relative 1e-10 (a smooth ODE, only round-off differs);
+/// the heat flux, h_c times the temperature difference, the same.
+#[test]
+fn heat_two_spheres_matches_liggghts() {
+    let case = "heat_two_spheres";
+    let dir = run_case(case);
+    compare_numbers(
+        case,
+        dir.path(),
+        &[tol("f_Temp[0]", 1e-10), tol("f_heatFlux[0]", 1e-10)],
+    );
+    compare_layout(case, dir.path(), 1e-10);
+}
+
+/// heat_bed: 32 spheres settling in a box of adiabatic walls, a hot corner conducting into
+/// the rest. Tolerances (README): Temp relative 1e-6, z relative 1e-8 (summation order
+/// separates symmetric particles at 1e-13); heatFlux (README: none) 1e-6 like Temp.
+#[test]
+fn heat_bed_matches_liggghts() {
+    let case = "heat_bed";
+    let dir = run_case(case);
+    compare_numbers(
+        case,
+        dir.path(),
+        &[
+            tol("z", 1e-8),
+            tol("f_Temp[0]", 1e-6),
+            tol("f_heatFlux[0]", 1e-6),
+        ],
+    );
     compare_layout(case, dir.path(), 1e-6);
 }
 

@@ -4,8 +4,7 @@
 //!
 //! Each particle has one uniform temperature `T` (K). Per step, as LIGGGHTS 3.8 does it
 //! (its fix plus the `transportequation/scalar` fix it creates):
-//! 1. initial_integrate: `heatFlux = 0` for every particle, `directionalHeatFlux = 0` for
-//!    the group;
+//! 1. initial_integrate: `heatFlux = 0` and `directionalHeatFlux = 0` for every particle;
 //! 2. post_force (definition order among the fixes, after the pair forces): for every
 //!    touching pair of the pair neighbour list (`r² < (R_i+R_j)²`) with at least one
 //!    partner in the group, `Q = h_c (T_j - T_i)` ([`super::conduction`]) is added to
@@ -325,20 +324,13 @@ impl Fix for HeatGran {
     /// step of a run.
     fn setup(&mut self, _ctx: &mut StepContext) {}
 
+    /// Both fluxes are reset for every particle, in the group or not (LIGGGHTS 3.8,
+    /// measured: an adiabatic particle's directionalHeatFlux is that of the last step).
     fn initial_integrate(&mut self, ctx: &mut StepContext) {
-        let p = &mut *ctx.particles;
-        let mut directional = take(p, DIRECTIONAL_HEAT_FLUX);
-        for (i, m) in p.mask.iter().enumerate() {
-            if m & self.group_bit != 0 {
-                directional[3 * i..3 * i + 3].fill(0.0);
-            }
+        for name in [HEAT_FLUX, DIRECTIONAL_HEAT_FLUX] {
+            let column = ctx.particles.properties.get_mut(name);
+            column.expect("created by the fix").values.fill(0.0);
         }
-        restore(p, DIRECTIONAL_HEAT_FLUX, directional);
-        p.properties
-            .get_mut(HEAT_FLUX)
-            .expect("created by the fix")
-            .values
-            .fill(0.0);
     }
 
     fn pre_force(&mut self, ctx: &mut StepContext) {
