@@ -109,7 +109,7 @@ jump SELF loop
 
 /// A bed settling in a box of walls without a temperature (adiabatic) with a hot corner:
 /// every flow is between two particles and cancels in the sum, so the thermal energy
-/// `Σ m c_p T` stays constant to round-off (1e-12 relative over 5000 steps of 18 particles;
+/// `Σ m c_p T` stays constant to round-off (1e-12 relative over 5000 steps of 48 particles;
 /// each step rounds every temperature once, ~1e-16 each).
 #[test]
 fn thermal_energy_is_conserved_with_adiabatic_walls() {
@@ -117,9 +117,9 @@ fn thermal_energy_is_conserved_with_adiabatic_walls() {
         "{HEADER}
 fix heat all heat/gran/conduction initial_temperature 300.
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
-fix zw all wall/gran model hertz tangential history primitive type 1 zplane -0.006
-fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane -0.006
-fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane 0.006
+fix zw all wall/gran model hertz tangential history primitive type 1 zplane -0.008
+fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane -0.008
+fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane 0.008
 lattice sc 0.004 origin 0.5 0.5 0.5
 region bed block -0.006 0.006 -0.006 0.006 -0.006 0.002 units box
 create_atoms 1 region bed
@@ -215,6 +215,7 @@ fn a_non_finite_temperature_names_particle_and_step() {
         "{HEADER}
 fix heat all heat/gran/conduction initial_temperature 300.
 create_atoms 1 single 0.0 0.0 0.0 units box
+set atom 1 diameter 1e-5 density 2500
 set atom 1 property/atom heatSource 1e308
 run 10
 "
