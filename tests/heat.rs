@@ -223,7 +223,9 @@ run 10
     let run = common::deck(&deck, &[]);
     assert_eq!(run.status, 1);
     assert!(
-        run.stderr.contains("particle 1 has a non-finite temperature") && run.stderr.contains("at step 1"),
+        run.stderr
+            .contains("particle 1 has a non-finite temperature")
+            && run.stderr.contains("at step 1"),
         "{}",
         run.stderr
     );
@@ -264,7 +266,10 @@ fn heat_deck_errors() {
     ];
     for (lines, expected) in cases {
         let header = if expected.contains("thermalCapacity") {
-            HEADER.replace("fix ftca all property/global thermalCapacity peratomtype 500. 900.\n", "")
+            HEADER.replace(
+                "fix ftca all property/global thermalCapacity peratomtype 500. 900.\n",
+                "",
+            )
         } else {
             HEADER.to_string()
         };
@@ -292,7 +297,8 @@ run 1
     let run = common::deck(&deck, &[]);
     assert_eq!(run.status, 1);
     assert!(
-        run.stderr.contains("no per-particle property 'Temp' exists"),
+        run.stderr
+            .contains("no per-particle property 'Temp' exists"),
         "{}",
         run.stderr
     );

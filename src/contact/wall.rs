@@ -317,6 +317,26 @@ pub enum ContactArea {
     Constant(f64),
 }
 
+impl ContactArea {
+    /// Parses `contact_area overlap|projection|constant A` whose keyword is word `i` of
+    /// `args`; returns the mode and the number of words it takes (2 or 3).
+    pub fn parse(args: Args, i: usize) -> DeckResult<(ContactArea, usize)> {
+        let mode = args.choice(
+            i + 1,
+            "contact area mode",
+            &["overlap", "projection", "constant"],
+        )?;
+        Ok(match mode {
+            "overlap" => (ContactArea::Overlap, 2),
+            "projection" => (ContactArea::Projection, 2),
+            _ => (
+                ContactArea::Constant(args.positive_f64(i + 2, "constant contact area (m²)")?),
+                3,
+            ),
+        })
+    }
+}
+
 /// A parsed `fix ID group wall/gran` line (primitive walls only):
 /// `MODEL-PAIRS primitive type T STYLE ARGS [shear DIM VEL] [temperature T0]
 /// [contact_area overlap|projection|constant A] [store_force no] MODEL-KEYWORDS`.
@@ -417,21 +437,9 @@ impl WallGranSpec {
                     i += 2;
                 }
                 "contact_area" => {
-                    let mode = args.choice(
-                        i + 1,
-                        "contact area mode",
-                        &["overlap", "projection", "constant"],
-                    )?;
-                    contact_area = match mode {
-                        "overlap" => ContactArea::Overlap,
-                        "projection" => ContactArea::Projection,
-                        _ => {
-                            let a = args.positive_f64(i + 2, "constant contact area")?;
-                            i += 1;
-                            ContactArea::Constant(a)
-                        }
-                    };
-                    i += 2;
+                    let (mode, words) = ContactArea::parse(args, i)?;
+                    contact_area = mode;
+                    i += words;
                 }
                 "store_force" | "store_force_contact" | "store_force_contact_stress" => {
                     if args.yes_no(i + 1, &format!("value of '{}'", word.text))? {

@@ -130,7 +130,9 @@ impl Particles {
         self.mass.push(sphere_mass(p.radius, p.density));
         self.image.push([0; 3]);
         for column in self.properties.columns.values_mut() {
-            column.values.extend(std::iter::repeat_n(column.default, column.width));
+            column
+                .values
+                .extend(std::iter::repeat_n(column.default, column.width));
         }
         self.index_of_id.insert(id, index);
         index

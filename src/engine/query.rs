@@ -292,7 +292,9 @@ impl Simulation {
         match index.unwrap_or(0) {
             0 if w == 1 => Ok((column, 0)),
             0 => Err(format!(
-                "f_{id} has {w} components per particle: name one as f_{id}[1] .. f_{id}[{w}]"
+                "f_{id} has {w} components per particle: name one as f_{id}[1] .. f_{id}[{w}] \
+                 (LIGGGHTS 3.8 numbers them from 1, although its manual writes [0] .. [{}])",
+                w - 1
             )),
             _ if w == 1 => Err(format!(
                 "f_{id} has one value per particle: write f_{id} or f_{id}[0]"

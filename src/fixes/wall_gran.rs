@@ -8,10 +8,10 @@
 use super::heat::wall::WallHeat;
 use super::FixHeader;
 use crate::contact::wall::{ContactArea, WallGranSpec, WallHistory};
-use crate::deck::diagnostic::Diagnostic;
 use crate::contact::{self, ForceField};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
+use crate::deck::diagnostic::Diagnostic;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::Simulation;
 

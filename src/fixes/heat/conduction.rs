@@ -124,14 +124,23 @@ mod tests {
         let a = (r * r + ri * ri - rj * rj) / (2.0 * r);
         let expected = PI * (ri * ri - a * a);
         let got = pair_area(ContactArea::Overlap, ri, rj, r);
-        assert!((got - expected).abs() <= 1e-12 * expected, "{got} {expected}");
+        assert!(
+            (got - expected).abs() <= 1e-12 * expected,
+            "{got} {expected}"
+        );
         // centre of the small sphere inside the large one: the small cross-section
         assert_eq!(
             pair_area(ContactArea::Overlap, 0.005, 0.001, 0.004),
             0.001 * (0.001 * PI)
         );
-        assert_eq!(pair_area(ContactArea::Projection, 0.005, 0.004, r), PI * 0.005 * 0.005);
-        assert_eq!(pair_area(ContactArea::Constant(2e-6), 0.005, 0.004, r), 2e-6);
+        assert_eq!(
+            pair_area(ContactArea::Projection, 0.005, 0.004, r),
+            PI * 0.005 * 0.005
+        );
+        assert_eq!(
+            pair_area(ContactArea::Constant(2e-6), 0.005, 0.004, r),
+            2e-6
+        );
     }
 
     /// A sphere cut by a plane at depth δ: circle of radius² = R² - (R-δ)² = 2Rδ - δ².

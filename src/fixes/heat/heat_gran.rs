@@ -113,25 +113,19 @@ fn new(
         )?;
         match keyword {
             "contact_area" => {
-                let mode = a.choice(
-                    i + 1,
-                    "contact area mode",
-                    &["overlap", "projection", "constant"],
-                )?;
-                area = match mode {
-                    "overlap" => ContactArea::Overlap,
-                    "projection" => ContactArea::Projection,
-                    _ => {
-                        let value = a.positive_f64(i + 2, "constant contact area (m²)")?;
-                        i += 1;
-                        ContactArea::Constant(value)
-                    }
-                };
+                let (mode, words) = ContactArea::parse(a, i)?;
+                area = mode;
+                i += words;
             }
-            "area_correction" => area_correction = a.yes_no(i + 1, "value of 'area_correction'")?,
-            _ => store_contact_data = a.yes_no(i + 1, "value of 'store_contact_data'")?,
+            "area_correction" => {
+                area_correction = a.yes_no(i + 1, "value of 'area_correction'")?;
+                i += 2;
+            }
+            _ => {
+                store_contact_data = a.yes_no(i + 1, "value of 'store_contact_data'")?;
+                i += 2;
+            }
         }
-        i += 2;
     }
     if area_correction && area != ContactArea::Overlap {
         let at = a
@@ -189,11 +183,20 @@ fn liggghts_default_value(t0: f64) -> f64 {
 /// Moves a column's values out of the particles for writing while others are read; put
 /// them back with [`restore`].
 fn take(p: &mut Particles, name: &str) -> Vec<f64> {
-    std::mem::take(&mut p.properties.get_mut(name).expect("created by the fix").values)
+    std::mem::take(
+        &mut p
+            .properties
+            .get_mut(name)
+            .expect("created by the fix")
+            .values,
+    )
 }
 
 fn restore(p: &mut Particles, name: &str, values: Vec<f64>) {
-    p.properties.get_mut(name).expect("created by the fix").values = values;
+    p.properties
+        .get_mut(name)
+        .expect("created by the fix")
+        .values = values;
 }
 
 fn values<'p>(p: &'p Particles, name: &str) -> &'p [f64] {
@@ -381,8 +384,8 @@ impl Fix for HeatGran {
         }
         let temp = values(particles, TEMP);
         let mut sum = 0.0;
-        for i in 0..particles.len() {
-            sum += self.capacity[particles.kind[i] as usize - 1] * particles.mass[i] * temp[i];
+        for ((&kind, &m), &t) in particles.kind.iter().zip(&particles.mass).zip(temp) {
+            sum += self.capacity[kind as usize - 1] * m * t;
         }
         Some(sum)
     }

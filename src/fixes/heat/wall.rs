@@ -120,7 +120,10 @@ impl WallHeat {
         }
         p.properties.get_mut(HEAT_FLUX).expect("checked").values = flux;
         if let Some(c) = coefficient {
-            p.properties.get_mut(WALL_COEFFICIENT).expect("taken").values = c;
+            p.properties
+                .get_mut(WALL_COEFFICIENT)
+                .expect("taken")
+                .values = c;
         }
     }
 }
