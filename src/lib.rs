@@ -13,6 +13,7 @@ pub mod contact;
 pub mod deck;
 pub mod engine;
 pub mod fixes;
+pub mod liquid;
 pub mod output;
 pub mod regions;
 pub mod registry;

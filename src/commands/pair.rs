@@ -9,7 +9,8 @@ use crate::session::Session;
 
 /// `pair_style gran model M [tangential T] [cohesion C] [rolling_friction R] [keywords]` or
 /// `pair_style none`. The model's force field is built at the next run's set-up, when every
-/// material property it needs must be defined.
+/// material property it needs must be defined. A liquid-bridge cohesion model creates the
+/// per-particle liquid columns and the liquid transport fix now ([`crate::liquid::attach`]).
 pub fn pair_style(s: &mut Session, a: Args) -> DeckResult<()> {
     let style = a.word(0, "pair style")?;
     let mut styles: Registry<()> =
@@ -28,6 +29,9 @@ pub fn pair_style(s: &mut Session, a: Args) -> DeckResult<()> {
         }
         _ => {
             let spec = ModelSpec::parse(a.rest(1))?;
+            if spec.cohesion.is_liquid_bridge() {
+                crate::liquid::attach(&mut s.sim);
+            }
             s.sim.pair = Some(PairStyle {
                 spec,
                 field: None,

@@ -465,4 +465,8 @@ where
     fn stress_strain_exponent(&self) -> f64 {
         self.normal.stress_strain_exponent()
     }
+
+    fn notes(&self) -> Vec<String> {
+        self.cohesion.notes()
+    }
 }

@@ -98,6 +98,7 @@ pub struct Materials<'a> {
     props: &'a GlobalProperties,
     ntypes: usize,
     checks: MaterialChecks,
+    radii: Option<(f64, f64)>,
 }
 
 impl<'a> Materials<'a> {
@@ -107,7 +108,20 @@ impl<'a> Materials<'a> {
             props,
             ntypes,
             checks,
+            radii: None,
         }
+    }
+
+    /// The same reader, told the smallest and largest particle radius (m) of the simulation
+    /// (LIGGGHTS's `min_radius()`/`max_radius()`), which washino's `limitLiquidContent` needs.
+    pub fn with_radii(mut self, radii: Option<(f64, f64)>) -> Self {
+        self.radii = radii;
+        self
+    }
+
+    /// The smallest and largest particle radius (m), if known.
+    pub fn radii(&self) -> Option<(f64, f64)> {
+        self.radii
     }
 
     /// Number of atom types.
@@ -310,6 +324,33 @@ impl<'a> Materials<'a> {
             }
         }
         Ok(PairTable::from_fn(n, |a, b| values[a * n + b]))
+    }
+
+    /// A `scalar` property, for models that read one without a sanity limit.
+    pub fn scalar(&self, name: &str, needed_by: &str) -> Result<f64, String> {
+        self.props
+            .scalar(name, needed_by)
+            .map_err(|e| e.to_string())
+    }
+
+    /// A `peratomtype` property: one value per atom type (index 0 = type 1).
+    pub fn per_type(&self, name: &str, needed_by: &str) -> Result<Vec<f64>, String> {
+        self.props
+            .per_type(name, self.ntypes, needed_by)
+            .map(|v| v[..self.ntypes].to_vec())
+            .map_err(|e| e.to_string())
+    }
+
+    /// Checks that every value of property `name` lies in `[lo, hi]` (LIGGGHTS's
+    /// `createScalarProperty` / `createPerTypeProperty` sanity limits).
+    pub fn check_range(&self, name: &str, values: &[f64], lo: f64, hi: f64) -> Result<(), String> {
+        match values.iter().find(|v| !(lo..=hi).contains(*v)) {
+            Some(v) => Err(format!(
+                "{name} (fix {}) must lie in [{lo}, {hi}], but it is {v}",
+                self.fix_id(name)
+            )),
+            None => Ok(()),
+        }
     }
 
     /// Whether a property is defined at all (any style).

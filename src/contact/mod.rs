@@ -43,7 +43,7 @@ pub use wall::{PrimitiveWall, WallGranSpec, WallHistory, WallShape};
 use crate::engine::domain::Domain;
 use crate::engine::global_properties::GlobalProperties;
 use crate::engine::particles::Particles;
-use cohesion::{CohesionModel, CohesionOff, Sjkr, Sjkr2};
+use cohesion::{CohesionModel, CohesionOff, Easo, Sjkr, Sjkr2, Washino};
 use normal::{Hertz, HertzStiffness, Hooke, HookeHysteresis, HookeStiffness, NormalModel};
 use rolling::{Cdt, Epsd, Epsd2, RollingModel, RollingOff};
 use tangential::{History, NoHistory, TangentialModel, TangentialOff};
@@ -119,6 +119,10 @@ pub trait ForceField: Send + Sync {
 
     /// 1.5 for Hertz-type normal models, 1 for Hooke-type (doc 1.6).
     fn stress_strain_exponent(&self) -> f64;
+
+    /// Warnings the model has about its settings, printed at run set-up (washino's
+    /// `maxSeparationDistanceRatio` override).
+    fn notes(&self) -> Vec<String>;
 }
 
 /// Builds the force field of a parsed model line for `ntypes` atom types from the
@@ -131,20 +135,46 @@ pub fn build(
     ntypes: usize,
     units_si: bool,
 ) -> Result<Box<dyn ForceField>, String> {
-    build_with_checks(spec, props, ntypes, MaterialChecks::liggghts(units_si))
+    build_with_checks(
+        spec,
+        props,
+        ntypes,
+        MaterialChecks::liggghts(units_si),
+        None,
+    )
 }
 
-/// [`build`] with explicit sanity-check settings (`soft_particles` / `hard_particles`).
+/// [`build`] for a simulation whose particle radii lie in `radii = (min, max)` (m), which
+/// washino's `limitLiquidContent` turns into the interaction range.
+pub fn build_for_radii(
+    spec: &ModelSpec,
+    props: &GlobalProperties,
+    ntypes: usize,
+    units_si: bool,
+    radii: Option<(f64, f64)>,
+) -> Result<Box<dyn ForceField>, String> {
+    build_with_checks(
+        spec,
+        props,
+        ntypes,
+        MaterialChecks::liggghts(units_si),
+        radii,
+    )
+}
+
+/// [`build`] with explicit sanity-check settings (`soft_particles` / `hard_particles`) and
+/// particle radius range.
 pub fn build_with_checks(
     spec: &ModelSpec,
     props: &GlobalProperties,
     ntypes: usize,
     checks: MaterialChecks,
+    radii: Option<(f64, f64)>,
 ) -> Result<Box<dyn ForceField>, String> {
     if ntypes == 0 {
         return Err("the contact model needs at least one atom type".into());
     }
-    let m = Materials::new(props, ntypes, checks);
+    let m = Materials::new(props, ntypes, checks).with_radii(radii);
     let o = &spec.options;
     match spec.normal {
         NormalKind::Hertz => with_normal(spec, &m, Hertz::new(o, &m)?),
@@ -192,6 +222,8 @@ fn with_rolling<N: NormalModel, T: TangentialModel, R: RollingModel>(
         CohesionKind::Off => finish(spec, m, n, t, r, CohesionOff),
         CohesionKind::Sjkr => finish(spec, m, n, t, r, Sjkr::new(o, m)?),
         CohesionKind::Sjkr2 => finish(spec, m, n, t, r, Sjkr2::new(o, m)?),
+        CohesionKind::Easo => finish(spec, m, n, t, r, Easo::new(o, m)?),
+        CohesionKind::Washino => finish(spec, m, n, t, r, Washino::new(o, m)?),
     }
 }
 

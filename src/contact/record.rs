@@ -51,6 +51,8 @@ pub struct Contact {
     pub deltan: f64,
     /// Unit normal `n = d · (1/r)` (component-wise product with `rinv`).
     pub en: Vec3,
+    /// Relative velocity of the centres `v_r = v_i - v_j` (walls: `v_i - v_wall`) (m/s).
+    pub vr: Vec3,
     /// Normal relative velocity `v_n = (v_i - v_j) · n` (m/s), negative when approaching.
     pub vn: f64,
     /// Relative tangential velocity at the contact point `v_tr = v_t + d × w` (m/s), doc 0.

@@ -62,6 +62,11 @@ pub enum CohesionKind {
     Sjkr,
     /// `sjkr2`.
     Sjkr2,
+    /// `easo/capillary/viscous`: liquid bridge, Soulie capillary force (docs/liquid-bridges.md).
+    Easo,
+    /// `washino/capillary/viscous`: liquid bridge, Rabinovich capillary force
+    /// (docs/liquid-bridges.md).
+    Washino,
 }
 
 /// Rolling-friction models (`rolling_friction ...`), doc section 4.
@@ -115,7 +120,15 @@ impl CohesionKind {
             CohesionKind::Off => "off",
             CohesionKind::Sjkr => "sjkr",
             CohesionKind::Sjkr2 => "sjkr2",
+            CohesionKind::Easo => "easo/capillary/viscous",
+            CohesionKind::Washino => "washino/capillary/viscous",
         }
+    }
+
+    /// Whether the model is a liquid bridge: it needs the per-particle liquid content and the
+    /// liquid transport step (`crate::liquid`), and acts beyond contact.
+    pub fn is_liquid_bridge(self) -> bool {
+        matches!(self, CohesionKind::Easo | CohesionKind::Washino)
     }
 }
 
@@ -153,8 +166,14 @@ pub struct ModelOptions {
     pub kt_to_kn_user: bool,
     /// `torsionTorque` (cdt, epsd, epsd2; default off).
     pub torsion_torque: bool,
-    /// `tangential_reduce` (sjkr, sjkr2; default off).
+    /// `tangential_reduce` (sjkr, sjkr2, easo and washino liquid bridges; default off).
     pub tangential_reduce: bool,
+    /// `limitLiquidContent` (washino; default off): clamp the liquid content to the
+    /// per-type `maxLiquidContent`.
+    pub limit_liquid_content: bool,
+    /// `modifyLbVolume` (washino; default off): the bridge takes the fraction
+    /// `lbVolumeFraction` of the two films instead of 0.05.
+    pub modify_lb_volume: bool,
 }
 
 impl Default for ModelOptions {
@@ -166,6 +185,8 @@ impl Default for ModelOptions {
             kt_to_kn_user: false,
             torsion_torque: false,
             tangential_reduce: false,
+            limit_liquid_content: false,
+            modify_lb_volume: false,
         }
     }
 }
@@ -265,6 +286,17 @@ pub fn cohesion_registry() -> &'static Registry<CohesionKind> {
                 "sjkr2",
                 "cohesion sjkr2 [tangential_reduce on|off]",
                 CohesionKind::Sjkr2,
+            )
+            .add(
+                "easo/capillary/viscous",
+                "cohesion easo/capillary/viscous [tangential_reduce on|off]",
+                CohesionKind::Easo,
+            )
+            .add(
+                "washino/capillary/viscous",
+                "cohesion washino/capillary/viscous [tangential_reduce on|off] \
+                 [limitLiquidContent on|off] [modifyLbVolume on|off]",
+                CohesionKind::Washino,
             );
         r
     })
@@ -375,15 +407,24 @@ const KEYWORDS: &[Keyword] = &[
     },
     Keyword {
         name: "tangential_reduce",
-        owners: "cohesion sjkr, sjkr2",
-        uses: |s| {
-            used_if(matches!(
-                s.cohesion,
-                CohesionKind::Sjkr | CohesionKind::Sjkr2
-            ))
-        },
+        owners: "cohesion sjkr, sjkr2, easo/capillary/viscous, washino/capillary/viscous",
+        uses: |s| used_if(s.cohesion != CohesionKind::Off),
         get: |o| o.tangential_reduce,
         set: |o, v| o.tangential_reduce = v,
+    },
+    Keyword {
+        name: "limitLiquidContent",
+        owners: "cohesion washino/capillary/viscous",
+        uses: |s| used_if(s.cohesion == CohesionKind::Washino),
+        get: |o| o.limit_liquid_content,
+        set: |o, v| o.limit_liquid_content = v,
+    },
+    Keyword {
+        name: "modifyLbVolume",
+        owners: "cohesion washino/capillary/viscous",
+        uses: |s| used_if(s.cohesion == CohesionKind::Washino),
+        get: |o| o.modify_lb_volume,
+        set: |o, v| o.modify_lb_volume = v,
     },
 ];
 
@@ -737,16 +778,8 @@ pub(crate) mod tests {
 
     #[test]
     fn liggghts_names_not_implemented_say_so() {
-        let e = error("model hertz tangential history cohesion easo/capillary/viscous");
-        assert_eq!(
-            e.message,
-            "not supported yet: cohesion easo/capillary/viscous"
-        );
-        let e = error("model hertz cohesion washino/capillary/viscous");
-        assert_eq!(
-            e.message,
-            "not supported yet: cohesion washino/capillary/viscous"
-        );
+        let e = error("model hertz cohesion bond");
+        assert_eq!(e.message, "not supported yet: cohesion bond");
         let e = error("model edinburgh");
         assert_eq!(e.message, "not supported yet: model edinburgh");
         let e = error("model hertz rolling_friction epsd3");

@@ -17,6 +17,7 @@ pub fn pair_kinematics(c: &mut Contact, v_i: &Vec3, v_j: &Vec3) {
     let rinv = c.rinv;
     c.en = Vec3::new(c.delta.x * rinv, c.delta.y * rinv, c.delta.z * rinv);
     let vr = Vec3::new(v_i.x - v_j.x, v_i.y - v_j.y, v_i.z - v_j.z);
+    c.vr = vr;
     c.vn = dot3(&vr, &c.en);
     c.deltan = c.radsum - c.r;
     c.cri = c.radi - 0.5 * c.deltan;
@@ -41,6 +42,7 @@ pub fn wall_kinematics(c: &mut Contact, deltan_wall: f64, v_i: &Vec3, v_wall: &V
     let rinv = c.rinv;
     c.en = Vec3::new(c.delta.x * rinv, c.delta.y * rinv, c.delta.z * rinv);
     let vr = Vec3::new(v_i.x - v_wall.x, v_i.y - v_wall.y, v_i.z - v_wall.z);
+    c.vr = vr;
     c.vn = dot3(&vr, &c.en);
     c.deltan = c.radsum - c.r;
     c.cri = c.radi - 0.5 * deltan_wall;
@@ -53,17 +55,26 @@ pub fn wall_kinematics(c: &mut Contact, deltan_wall: f64, v_i: &Vec3, v_wall: &V
     finish(c, &vr, wr);
 }
 
-/// `v_t = v_r - v_n n`, then `v_tr,x = v_t,x - (d_z w_y - d_y w_z)` and cyclic (doc 0).
+/// Sets `v_tr` from the record's `n`, `v_n`, `d` and the scaled spin `wr` (see
+/// [`tangential_velocity`]).
 #[inline]
 fn finish(c: &mut Contact, vr: &Vec3, wr: Vec3) {
+    c.vtr = tangential_velocity(c, vr, &wr);
+    c.wr = wr;
+}
+
+/// The relative tangential velocity at the contact point for a scaled relative spin `wr`
+/// (1/s): `v_t = v_r - v_n n`, then `v_tr,x = v_t,x - (d_z w_y - d_y w_z)` and cyclic
+/// (doc 0), with `n`, `v_n` and `d` from the record (m/s).
+#[inline]
+pub fn tangential_velocity(c: &Contact, vr: &Vec3, wr: &Vec3) -> Vec3 {
     let n = c.en;
     let vn = c.vn;
     let vt = Vec3::new(vr.x - vn * n.x, vr.y - vn * n.y, vr.z - vn * n.z);
     let d = c.delta;
-    c.vtr = Vec3::new(
+    Vec3::new(
         vt.x - (d.z * wr.y - d.y * wr.z),
         vt.y - (d.x * wr.z - d.z * wr.x),
         vt.z - (d.y * wr.x - d.x * wr.y),
-    );
-    c.wr = wr;
+    )
 }

@@ -362,6 +362,18 @@ impl WallGranSpec {
     /// `primitive`), model keywords.
     pub fn parse(args: Args, ntypes: usize) -> DeckResult<WallGranSpec> {
         let (mut model, mut i) = ModelSpec::parse_models(args)?;
+        if model.cohesion.is_liquid_bridge() {
+            let k = args.words[..i]
+                .iter()
+                .position(|w| w.as_str() == "cohesion")
+                .map_or(0, |k| k + 1);
+            return Err(args.words[k]
+                .error(format!(
+                    "cohesion {} can only be used in pair_style gran, not in fix wall/gran",
+                    model.cohesion.name()
+                ))
+                .hint("the manual restricts the liquid-bridge models to particle pairs (LIGGGHTS models walls as dry); use a dry cohesion model or none for the wall"));
+        }
         let mut wall: Option<PrimitiveWall> = None;
         let mut shear: Option<(&crate::deck::words::Word, usize, f64)> = None;
         let mut temperature = None;

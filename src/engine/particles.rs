@@ -18,6 +18,8 @@ pub struct Column {
     pub width: usize,
     /// `width * len` values.
     pub values: Vec<f64>,
+    /// The value particles added later start with (LIGGGHTS's fix property/atom default).
+    pub default: f64,
 }
 
 /// The optional per-particle quantities, by name (`Temp`, `surfaceLiquidContent`, ...).
@@ -109,7 +111,7 @@ impl Particles {
     }
 
     /// Adds a particle at rest in group `all`; returns its index. Mass from density and
-    /// radius: m = 4/3 pi r^3 rho. Optional columns get zeros (their owners set defaults).
+    /// radius: m = 4/3 pi r^3 rho. Optional columns get their default values.
     pub fn push(&mut self, p: NewParticle) -> usize {
         let id = if p.id > 0 { p.id } else { self.max_id + 1 };
         self.max_id = self.max_id.max(id);
@@ -127,7 +129,9 @@ impl Particles {
         self.mass.push(sphere_mass(p.radius, p.density));
         self.image.push([0; 3]);
         for column in self.properties.columns.values_mut() {
-            column.values.extend(std::iter::repeat_n(0.0, column.width));
+            column
+                .values
+                .extend(std::iter::repeat_n(column.default, column.width));
         }
         self.index_of_id.insert(id, index);
         index
@@ -167,7 +171,7 @@ impl Particles {
     }
 
     /// Creates (or returns) the optional column `name` with `width` values per particle,
-    /// filled with `initial`.
+    /// filled with `initial`, which is also the value of particles added later.
     pub fn add_property(&mut self, name: &str, width: usize, initial: f64) -> &mut Column {
         let n = self.len();
         self.properties
@@ -176,6 +180,7 @@ impl Particles {
             .or_insert_with(|| Column {
                 width,
                 values: vec![initial; n * width],
+                default: initial,
             })
     }
 

@@ -244,8 +244,21 @@ impl Simulation {
                     "pair_style gran needs 'pair_coeff * *' before a run",
                 ));
             }
-            let field = contact::build(&pair.spec, &self.global_properties, self.ntypes, si)
-                .map_err(|m| Diagnostic::error(format!("pair_style gran: {m}")))?;
+            let radii = self.particles.radius.iter().fold(None, |r, &x| match r {
+                None => Some((x, x)),
+                Some((lo, hi)) => Some((f64::min(lo, x), f64::max(hi, x))),
+            });
+            let field = contact::build_for_radii(
+                &pair.spec,
+                &self.global_properties,
+                self.ntypes,
+                si,
+                radii,
+            )
+            .map_err(|m| Diagnostic::error(format!("pair_style gran: {m}")))?;
+            for note in field.notes() {
+                out.warn(Diagnostic::warning(note));
+            }
             if pair
                 .list
                 .as_ref()

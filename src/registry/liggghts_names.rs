@@ -232,14 +232,7 @@ pub const TANGENTIAL_MODELS: &[&str] = &["history/luding"];
 pub const ROLLING_MODELS: &[&str] = &["epsd3", "luding"];
 
 /// Cohesion models (`cohesion ...`).
-pub const COHESION_MODELS: &[&str] = &[
-    "easo/capillary/viscous",
-    "washino/capillary/viscous",
-    "bond",
-    "fiber",
-    "luding",
-    "edinburgh",
-];
+pub const COHESION_MODELS: &[&str] = &["bond", "fiber", "luding", "edinburgh"];
 
 /// Surface models (`surface ...`).
 pub const SURFACE_MODELS: &[&str] = &["superquadric", "multicontact"];

@@ -16,13 +16,18 @@
 //!   from the particles into its scratch before the loop, the hooks accumulate into the
 //!   scratch, [`CohesionModel::end`] writes results back after the loop.
 
+pub mod easo;
+pub mod liquid_bridge;
 pub mod off;
 pub mod sjkr;
 pub mod sjkr2;
+pub mod washino;
 
+pub use easo::Easo;
 pub use off::CohesionOff;
 pub use sjkr::Sjkr;
 pub use sjkr2::Sjkr2;
+pub use washino::Washino;
 
 use super::record::{Contact, Forces};
 use super::HistorySlot;
@@ -84,4 +89,9 @@ pub trait CohesionModel: Send + Sync + 'static {
     /// Finishes the pass: writes per-particle results from the scratch.
     #[inline]
     fn end(&self, _scratch: Self::Scratch, _particles: &mut Particles) {}
+
+    /// Warnings about the model's settings, printed at run set-up.
+    fn notes(&self) -> Vec<String> {
+        Vec::new()
+    }
 }

@@ -1,0 +1,160 @@
+//! `cohesion easo/capillary/viscous`: a liquid bridge that forms on contact, pulls with
+//! the capillary force of Soulie et al. (2006), damps with the viscous force of Nase et al.
+//! (2001) and breaks at the rupture distance of Lian et al. (1993), handing its liquid back
+//! to the two particles (docs/liquid-bridges.md; manual gran_cohesion_easo_capillary_viscous;
+//! docs/dev/liggghts-behaviour.md section 14 for where LIGGGHTS 3.8 departs from the manual).
+
+use super::liquid_bridge::{
+    bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,
+    BridgeState, MIN_BRIDGE_VOLUME,
+};
+use super::CohesionModel;
+use crate::contact::materials::Materials;
+use crate::contact::record::{Contact, Forces};
+use crate::contact::spec::ModelOptions;
+use crate::contact::HistorySlot;
+use crate::engine::particles::Particles;
+
+/// The model's name in messages.
+const MODEL: &str = "cohesion easo/capillary/viscous";
+
+/// The Easo liquid bridge. History: one flag, 1 while a bridge exists.
+#[derive(Clone, Debug)]
+pub struct Easo {
+    /// The shared liquid-bridge parameters.
+    pub params: BridgeParameters,
+}
+
+impl Easo {
+    /// Reads surfaceLiquidContentInitial, surfaceTension, fluidViscosity, contactAngle,
+    /// minSeparationDistanceRatio and maxSeparationDistanceRatio (>= 1).
+    pub fn new(options: &ModelOptions, m: &Materials) -> Result<Self, String> {
+        Ok(Easo {
+            params: BridgeParameters::new(options, m, MODEL)?,
+        })
+    }
+}
+
+/// The Easo bridge volume (LIGGGHTS 3.8; the manual's `0.05 (V_i + V_j)` is not what it
+/// computes): each particle gives the part of its film `V_f` inside the cone towards the
+/// other, `V_i,b = ½ V_f,i (1 - sqrt(1 - R_j²/(R_i+R_j)²))` and the same for j. Returns
+/// `(V_i,b, V_j,b)` (m³ × 1000, see [`super::liquid_bridge`]).
+#[inline]
+pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
+    let (ri, rj) = (c.radi, c.radj);
+    let rs2 = c.radsum * c.radsum;
+    let vi = film_volume(ri, s.content[c.i]);
+    let vj = film_volume(rj, s.content[c.j]);
+    (
+        0.5 * vi * (1.0 - (1.0 - rj * rj / rs2).sqrt()),
+        0.5 * vj * (1.0 - (1.0 - ri * ri / rs2).sqrt()),
+    )
+}
+
+/// The Soulie et al. capillary force (N, negative = attractive) across the gap `s` (m),
+/// manual: `F = -π γ sqrt(R_i R_j) (exp(A s/R_2 + B) + C)` with `R_2` the larger radius,
+/// `V* = V_b/R_2³`, `A = -1.1 V*^-0.53`, `B = (-0.148 ln V* - 0.96) θ² - 0.0082 ln V* +
+/// 0.48`, `C = 0.0018 ln V* + 0.078`. `gap = None` is contact (`s = 0`, the `A` term
+/// dropped as LIGGGHTS does).
+#[inline]
+pub fn capillary_force(
+    p: &BridgeParameters,
+    c: &Contact,
+    bridge: f64,
+    angle: f64,
+    gap: Option<f64>,
+) -> f64 {
+    let r2 = if c.radi >= c.radj { c.radi } else { c.radj };
+    let r2inv = 1.0 / r2;
+    let scaled = bridge * r2inv * 0.001 * r2inv * r2inv;
+    let ln = scaled.ln();
+    let b = (-0.148 * ln - 0.96) * angle * angle - 0.0082 * ln + 0.48;
+    let cc = 0.0018 * ln + 0.078;
+    let exponent = match gap {
+        None => b,
+        Some(s) => -1.1 * scaled.powf(-0.53) * s / r2 + b,
+    };
+    -std::f64::consts::PI * p.surface_tension * (c.radi * c.radj).sqrt() * (exponent.exp() + cc)
+}
+
+impl CohesionModel for Easo {
+    const NAME: &'static str = "easo/capillary/viscous";
+    const HISTORY: &'static [HistorySlot] = &[HistorySlot::Symmetric];
+    type Scratch = BridgeScratch;
+    const PER_PASS_STATE: bool = true;
+
+    fn range_factor(&self) -> f64 {
+        self.params.range_factor()
+    }
+
+    fn begin(&self, particles: &Particles) -> BridgeScratch {
+        BridgeScratch::begin(particles)
+    }
+
+    /// Contact forms (or keeps) the bridge and applies the force at `s = 0`.
+    fn touching(
+        &self,
+        c: &mut Contact,
+        history: &mut [f64],
+        s: &mut BridgeScratch,
+        acc: &mut Forces,
+    ) {
+        history[0] = 1.0;
+        let (vi, vj) = bridge_volumes(c, s);
+        let bridge = vi + vj;
+        if bridge < MIN_BRIDGE_VOLUME {
+            return;
+        }
+        let angle = self.params.contact_angle(c);
+        let capillary = capillary_force(&self.params, c, bridge, angle, None);
+        let (viscous, ft_over_vt) = self.params.viscous_touching(c);
+        self.params
+            .apply_touching(c, capillary + viscous, ft_over_vt, acc);
+    }
+
+    /// A bridge formed on contact acts across the gap until it ruptures; then its liquid
+    /// is redistributed ([`BridgeScratch::rupture`]). No bridge forms without contact.
+    fn close(
+        &self,
+        c: &Contact,
+        history: &mut [f64],
+        s: &mut BridgeScratch,
+        acc: &mut Forces,
+    ) -> bool {
+        if !bridge_exists(history[0]) {
+            return false;
+        }
+        let gap = c.r - (c.radi + c.radj);
+        let (vi, vj) = bridge_volumes(c, s);
+        let bridge = vi + vj;
+        let angle = self.params.contact_angle(c);
+        let state = bridge_state(
+            true,
+            gap,
+            rupture_gap(angle, bridge),
+            self.params.max_gap(c),
+        );
+        match state {
+            BridgeState::Active => {
+                history[0] = 1.0;
+                if bridge < MIN_BRIDGE_VOLUME {
+                    return false;
+                }
+                let capillary = capillary_force(&self.params, c, bridge, angle, Some(gap));
+                let (viscous, ft_over_vt) = self.params.viscous_gap(c, gap);
+                BridgeParameters::apply_close(c, capillary + viscous, ft_over_vt, acc);
+                true
+            }
+            BridgeState::Breaks => {
+                history[0] = 0.0;
+                s.rupture(c, bridge, vi, vj);
+                false
+            }
+            BridgeState::Absent => false,
+        }
+    }
+
+    fn end(&self, scratch: BridgeScratch, particles: &mut Particles) {
+        scratch.end(particles);
+    }
+}

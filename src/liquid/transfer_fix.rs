@@ -1,0 +1,101 @@
+//! The implicit fix `liquidtransfer` (style `transportequation/scalar`) that a liquid-bridge
+//! model creates, as LIGGGHTS does: it runs [`LiquidTransport`] on all particles with
+//! LIGGGHTS's stages (fluxes cleared in `initial_integrate`, content updated in
+//! `final_integrate`), fills the initial content, and reports negative
+//! liquid content. `f_liquidtransfer` is `Σ c_i` (%, LIGGGHTS's scalar);
+//! `f_liquidtransfer[1]` is `Σ c_i V_i` (% m³), the conserved liquid volume.
+
+use super::transport::LiquidTransport;
+use super::{INITIAL_CONTENT, LIQUID_CONTENT, TRANSFER_FIX_ID};
+use crate::deck::diagnostic::Diagnostic;
+use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::particles::Particles;
+
+/// The implicit liquid transport fix.
+pub struct LiquidTransfer {
+    transport: LiquidTransport,
+    /// `surfaceLiquidContentInitial` (%), once known.
+    initial: Option<f64>,
+}
+
+impl LiquidTransfer {
+    /// The fix; the particles' content is `initial` if it was known at creation.
+    pub fn new(initial: Option<f64>) -> Self {
+        LiquidTransfer {
+            transport: LiquidTransport { group_bit: 1 },
+            initial,
+        }
+    }
+}
+
+impl Fix for LiquidTransfer {
+    fn id(&self) -> &str {
+        TRANSFER_FIX_ID
+    }
+
+    fn style(&self) -> &'static str {
+        "transportequation/scalar"
+    }
+
+    fn stages(&self) -> Stages {
+        Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE
+    }
+
+    /// At the first run: the initial content (required by the bridge models) fills every
+    /// particle if it was not known when the pair style was defined.
+    fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
+        if self.initial.is_some() {
+            return Ok(());
+        }
+        let initial = ctx
+            .properties
+            .scalar(INITIAL_CONTENT, "the liquid bridge model")
+            .map_err(|e| e.to_string())?;
+        let p = &mut *ctx.particles;
+        LiquidTransport::create_columns(p, initial);
+        let column = p.properties.get_mut(LIQUID_CONTENT).expect("created above");
+        if column.values.iter().any(|&c| c != 0.0) {
+            ctx.warnings.push(Diagnostic::warning(format!(
+                "surfaceLiquidContent values set before {INITIAL_CONTENT} was defined are \
+                 replaced by {INITIAL_CONTENT} = {initial}"
+            )).hint(format!(
+                "define fix ... property/global {INITIAL_CONTENT} before the pair style, or set the contents after 'run 0'"
+            )));
+        }
+        column.values.fill(initial);
+        column.default = initial;
+        self.initial = Some(initial);
+        Ok(())
+    }
+
+    fn initial_integrate(&mut self, ctx: &mut StepContext) {
+        self.transport.clear_fluxes(ctx.particles);
+    }
+
+    fn final_integrate(&mut self, ctx: &mut StepContext) {
+        let negative = self.transport.advance(ctx.particles, ctx.dt);
+        if let Some(&i) = negative.first() {
+            let p = &ctx.particles;
+            let c = p.properties.get(LIQUID_CONTENT).expect("advanced").values[i];
+            let others = match negative.len() {
+                1 => String::new(),
+                n => format!(" (and {} other particle(s))", n - 1),
+            };
+            ctx.warnings.push(
+                Diagnostic::warning(format!(
+                    "particle {} has a negative surfaceLiquidContent {c} % at step {}{others}",
+                    p.id[i], ctx.step
+                ))
+                .hint("more liquid left the particle than it carried: check liquidSource and the time step"),
+            );
+        }
+    }
+
+    fn scalar(&self, particles: &Particles) -> Option<f64> {
+        Some(LiquidTransport::total_content(particles))
+    }
+
+    fn vector(&self, particles: &Particles, index: usize) -> Option<f64> {
+        (index == 1).then(|| LiquidTransport::total_volume(particles))
+    }
+}
