@@ -2,7 +2,7 @@
 //! the capillary force of Soulie et al. (2006), damps with the viscous force of Nase et al.
 //! (2001) and breaks at the rupture distance of Lian et al. (1993), handing its liquid back
 //! to the two particles (docs/liquid-bridges.md; manual gran_cohesion_easo_capillary_viscous;
-//! docs/dev/liggghts-behaviour.md section 14 for where LIGGGHTS 3.8 departs from the manual).
+//! docs/dev/liggghts-behaviour.md section 15 for where LIGGGHTS 3.8 departs from the manual).
 
 use super::liquid_bridge::{
     bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,

@@ -3,7 +3,7 @@
 //! way their force is applied, the bridge state rule and the liquid split at rupture
 //! (docs/liquid-bridges.md; manual gran_cohesion_easo_capillary_viscous,
 //! gran_cohesion_washino_capillary_viscous; formulas and evaluation order as LIGGGHTS 3.8
-//! computes them, docs/dev/liggghts-behaviour.md section 14).
+//! computes them, docs/dev/liggghts-behaviour.md section 15).
 //!
 //! # Liquid volumes
 //! The per-particle `surfaceLiquidContent` c is what the manual calls "volume % of the solid

@@ -2,7 +2,7 @@
 //! distance, pulls with the capillary force of Rabinovich et al. (2005), damps with the
 //! viscous force of Nase et al. (2001) and breaks at the rupture distance of Lian et al.
 //! (1993), handing its liquid back to the two particles (docs/liquid-bridges.md; manual
-//! gran_cohesion_washino_capillary_viscous; docs/dev/liggghts-behaviour.md section 14).
+//! gran_cohesion_washino_capillary_viscous; docs/dev/liggghts-behaviour.md section 15).
 //! Keywords: `limitLiquidContent` (per-type `maxLiquidContent` cap), `modifyLbVolume`
 //! (`lbVolumeFraction` instead of 0.05), `tangential_reduce`.
 
