@@ -135,13 +135,7 @@ pub fn build(
     ntypes: usize,
     units_si: bool,
 ) -> Result<Box<dyn ForceField>, String> {
-    build_with_checks(
-        spec,
-        props,
-        ntypes,
-        MaterialChecks::liggghts(units_si),
-        None,
-    )
+    build_for_radii(spec, props, ntypes, units_si, None)
 }
 
 /// [`build`] for a simulation whose particle radii lie in `radii = (min, max)` (m), which

@@ -6,7 +6,6 @@
 
 use super::liquid_bridge::{
     bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,
-    BridgeState, MIN_BRIDGE_VOLUME,
 };
 use super::CohesionModel;
 use crate::contact::materials::Materials;
@@ -99,17 +98,16 @@ impl CohesionModel for Easo {
         s: &mut BridgeScratch,
         acc: &mut Forces,
     ) {
-        history[0] = 1.0;
         let (vi, vj) = bridge_volumes(c, s);
         let bridge = vi + vj;
-        if bridge < MIN_BRIDGE_VOLUME {
-            return;
-        }
-        let angle = self.params.contact_angle(c);
-        let capillary = capillary_force(&self.params, c, bridge, angle, None);
-        let (viscous, ft_over_vt) = self.params.viscous_touching(c);
-        self.params
-            .apply_touching(c, capillary + viscous, ft_over_vt, acc);
+        let p = &self.params;
+        p.touching(
+            c,
+            history,
+            bridge,
+            |c| capillary_force(p, c, bridge, p.contact_angle(c), None),
+            acc,
+        );
     }
 
     /// A bridge formed on contact acts across the gap until it ruptures; then its liquid
@@ -127,31 +125,19 @@ impl CohesionModel for Easo {
         let gap = c.r - (c.radi + c.radj);
         let (vi, vj) = bridge_volumes(c, s);
         let bridge = vi + vj;
-        let angle = self.params.contact_angle(c);
-        let state = bridge_state(
-            true,
-            gap,
-            rupture_gap(angle, bridge),
-            self.params.max_gap(c),
-        );
-        match state {
-            BridgeState::Active => {
-                history[0] = 1.0;
-                if bridge < MIN_BRIDGE_VOLUME {
-                    return false;
-                }
-                let capillary = capillary_force(&self.params, c, bridge, angle, Some(gap));
-                let (viscous, ft_over_vt) = self.params.viscous_gap(c, gap);
-                BridgeParameters::apply_close(c, capillary + viscous, ft_over_vt, acc);
-                true
-            }
-            BridgeState::Breaks => {
-                history[0] = 0.0;
-                s.rupture(c, bridge, vi, vj);
-                false
-            }
-            BridgeState::Absent => false,
-        }
+        let p = &self.params;
+        let angle = p.contact_angle(c);
+        let state = bridge_state(true, gap, rupture_gap(angle, bridge), p.max_gap(c));
+        p.across_gap(
+            state,
+            c,
+            history,
+            s,
+            bridge,
+            (vi, vj),
+            || capillary_force(p, c, bridge, angle, Some(gap)),
+            acc,
+        )
     }
 
     fn end(&self, scratch: BridgeScratch, particles: &mut Particles) {

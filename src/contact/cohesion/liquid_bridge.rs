@@ -179,6 +179,66 @@ impl BridgeParameters {
     }
 }
 
+impl BridgeParameters {
+    /// A touching pair: sets the bridge flag, and unless the bridge volume (m³ × 1000) is
+    /// negligible applies `capillary` (N) plus the viscous force ([`Self::apply_touching`]).
+    #[inline]
+    pub fn touching(
+        &self,
+        c: &mut Contact,
+        history: &mut [f64],
+        bridge: f64,
+        capillary: impl FnOnce(&Contact) -> f64,
+        acc: &mut Forces,
+    ) {
+        history[0] = 1.0;
+        if bridge < MIN_BRIDGE_VOLUME {
+            return;
+        }
+        let f_c = capillary(c);
+        let (viscous, ft_over_vt) = self.viscous_touching(c);
+        self.apply_touching(c, f_c + viscous, ft_over_vt, acc);
+    }
+
+    /// A pair across a gap in `state`: an active bridge keeps the flag and, unless
+    /// negligible, applies `capillary` (N) plus the viscous force ([`Self::apply_close`]);
+    /// a breaking one clears the flag and returns its liquid ([`BridgeScratch::rupture`],
+    /// `given` = what each particle gave, m³ × 1000). Returns whether a force was added.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn across_gap(
+        &self,
+        state: BridgeState,
+        c: &Contact,
+        history: &mut [f64],
+        s: &mut BridgeScratch,
+        bridge: f64,
+        given: (f64, f64),
+        capillary: impl FnOnce() -> f64,
+        acc: &mut Forces,
+    ) -> bool {
+        match state {
+            BridgeState::Active => {
+                history[0] = 1.0;
+                if bridge < MIN_BRIDGE_VOLUME {
+                    return false;
+                }
+                let gap = c.r - (c.radi + c.radj);
+                let f_c = capillary();
+                let (viscous, ft_over_vt) = self.viscous_gap(c, gap);
+                Self::apply_close(c, f_c + viscous, ft_over_vt, acc);
+                true
+            }
+            BridgeState::Breaks => {
+                history[0] = 0.0;
+                s.rupture(c, bridge, given.0, given.1);
+                false
+            }
+            BridgeState::Absent => false,
+        }
+    }
+}
+
 /// Adds `F = f_n n + F_t` with `F_t = (F_t/v_t) v_tr` to i and `-F` to j, and the torques
 /// `-c_i (n × F_t)` to i and `-c_j (n × F_t)` to j, each component summed as one term
 /// (LIGGGHTS adds `fx = f_n n_x + F_t,x` in one go).

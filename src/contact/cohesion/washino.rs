@@ -8,7 +8,6 @@
 
 use super::liquid_bridge::{
     bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,
-    BridgeState, MIN_BRIDGE_VOLUME,
 };
 use super::CohesionModel;
 use crate::contact::materials::Materials;
@@ -162,17 +161,16 @@ impl CohesionModel for Washino {
         s: &mut BridgeScratch,
         acc: &mut Forces,
     ) {
-        history[0] = 1.0;
         self.limit(c, s);
         let (_, _, bridge) = self.volumes(c, s);
-        if bridge < MIN_BRIDGE_VOLUME {
-            return;
-        }
-        let angle = self.params.contact_angle(c);
-        let capillary = capillary_force_touching(&self.params, c, bridge, angle);
-        let (viscous, ft_over_vt) = self.params.viscous_touching(c);
-        self.params
-            .apply_touching(c, capillary + viscous, ft_over_vt, acc);
+        let p = &self.params;
+        p.touching(
+            c,
+            history,
+            bridge,
+            |c| capillary_force_touching(p, c, bridge, p.contact_angle(c)),
+            acc,
+        );
     }
 
     /// A bridge forms, acts or breaks by [`bridge_state`]; at rupture each particle gets
@@ -187,32 +185,21 @@ impl CohesionModel for Washino {
         let gap = c.r - (c.radi + c.radj);
         self.limit(c, s);
         let (vi, vj, bridge) = self.volumes(c, s);
-        let angle = self.params.contact_angle(c);
-        let state = bridge_state(
-            bridge_exists(history[0]),
-            gap,
-            rupture_gap(angle, bridge),
-            self.params.max_gap(c),
-        );
-        match state {
-            BridgeState::Active => {
-                history[0] = 1.0;
-                if bridge < MIN_BRIDGE_VOLUME {
-                    return false;
-                }
-                let capillary = capillary_force_gap(&self.params, c, bridge, angle, gap);
-                let (viscous, ft_over_vt) = self.params.viscous_gap(c, gap);
-                BridgeParameters::apply_close(c, capillary + viscous, ft_over_vt, acc);
-                true
-            }
-            BridgeState::Breaks => {
-                history[0] = 0.0;
-                let f = self.volume_fraction;
-                s.rupture(c, bridge, f * vi, f * vj);
-                false
-            }
-            BridgeState::Absent => false,
-        }
+        let p = &self.params;
+        let angle = p.contact_angle(c);
+        let exists = bridge_exists(history[0]);
+        let state = bridge_state(exists, gap, rupture_gap(angle, bridge), p.max_gap(c));
+        let f = self.volume_fraction;
+        p.across_gap(
+            state,
+            c,
+            history,
+            s,
+            bridge,
+            (f * vi, f * vj),
+            || capillary_force_gap(p, c, bridge, angle, gap),
+            acc,
+        )
     }
 
     fn end(&self, scratch: BridgeScratch, particles: &mut Particles) {
