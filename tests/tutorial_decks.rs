@@ -39,3 +39,164 @@ fn the_committed_tutorial_deck_table_is_current() {
         }
     }
 }
+
+/// The Debian tutorial decks without mesh, heat or liquid, run unmodified (copied with an
+/// empty `post/` folder for their VTK dumps) and their final bed compared with LIGGGHTS 3.8's
+/// run of the same deck, cached in tests/regression/tutorial_<deck>/liggghts.txt by
+/// `scripts/tutorial-bed reference in.<deck>`; `scripts/tutorial-bed summarise` computes the
+/// same quantities from wetdem's run (definitions in that script).
+///
+/// The insertion streams differ (wetdem's random numbers are not LIGGGHTS's), so the beds
+/// agree statistically only. The tolerances come from LIGGGHTS against itself: the same
+/// decks with two other insertion seeds (liggghts-49979687.txt, liggghts-67867967.txt in the
+/// same folders) spread by the amounts in `SCATTER`, and wetdem must stay within twice the
+/// largest LIGGGHTS seed-to-seed difference of each quantity, at least the floors given
+/// there.
+mod beds {
+    use std::collections::HashMap;
+    use std::path::Path;
+    use std::process::Command;
+
+    const EXAMPLES: &str = "/usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public";
+
+    /// key = value lines of a summary (comments skipped).
+    fn parse(text: &str) -> HashMap<String, f64> {
+        text.lines()
+            .filter(|l| !l.starts_with('#'))
+            .filter_map(|l| l.split_once(" = "))
+            .map(|(k, v)| (k.trim().to_string(), v.trim().parse().unwrap()))
+            .collect()
+    }
+
+    fn reference(deck: &str, file: &str) -> HashMap<String, f64> {
+        let root = env!("CARGO_MANIFEST_DIR");
+        let path = format!("{root}/tests/regression/tutorial_{}/{file}", &deck[3..]);
+        parse(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
+    }
+
+    /// Runs the deck unmodified with wetdem in a fresh folder and summarises the bed.
+    fn run_wetdem(folder: &str, deck: &str) -> HashMap<String, f64> {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::copy(
+            Path::new(EXAMPLES).join(folder).join(deck),
+            dir.path().join(deck),
+        )
+        .expect("liggghts-doc is installed (scripts/setup)");
+        std::fs::create_dir(dir.path().join("post")).unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_wetdem"))
+            .args(["-in", deck])
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{deck}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::write(dir.path().join("screen.txt"), &out.stdout).unwrap();
+        let root = env!("CARGO_MANIFEST_DIR");
+        let summary = Command::new("python3")
+            .arg(format!("{root}/scripts/tutorial-bed"))
+            .args(["summarise", dir.path().to_str().unwrap(), deck])
+            .output()
+            .unwrap();
+        assert!(
+            summary.status.success(),
+            "{}",
+            String::from_utf8_lossy(&summary.stderr)
+        );
+        parse(&String::from_utf8(summary.stdout).unwrap())
+    }
+
+    /// Relative floors of the tolerance of each kind of quantity (see the module comment):
+    /// (atoms, height, phi, kinetic energy as log10 difference).
+    const FLOORS: (f64, f64, f64, f64) = (0.0, 0.02, 0.02, 0.3);
+
+    /// The allowed difference of `key` between wetdem and LIGGGHTS: twice the largest
+    /// difference between LIGGGHTS's three seeds, at least the floor.
+    fn tolerance(key: &str, seeds: &[HashMap<String, f64>]) -> f64 {
+        let values: Vec<f64> = seeds.iter().map(|s| measure(key, s[key])).collect();
+        let spread = values.iter().fold(f64::MIN, |a, &b| a.max(b))
+            - values.iter().fold(f64::MAX, |a, &b| a.min(b));
+        let floor = match key {
+            "atoms" => FLOORS.0,
+            "height" => FLOORS.1,
+            "phi" => FLOORS.2,
+            _ => FLOORS.3,
+        };
+        (2.0 * spread).max(floor)
+    }
+
+    /// The scale a quantity is compared on: log10 for energies, relative (ln) otherwise.
+    fn measure(key: &str, value: f64) -> f64 {
+        if key.starts_with("ke_") {
+            value.log10()
+        } else if key == "atoms" {
+            value
+        } else {
+            value.ln()
+        }
+    }
+
+    fn compare(folder: &str, deck: &str) {
+        let ours = run_wetdem(folder, deck);
+        let seeds = [
+            reference(deck, "liggghts.txt"),
+            reference(deck, "liggghts-49979687.txt"),
+            reference(deck, "liggghts-67867967.txt"),
+        ];
+        let theirs = &seeds[0];
+        let mut failures = Vec::new();
+        for (key, &value) in theirs {
+            if key == "frame" {
+                assert_eq!(ours[key], value, "{deck}: last VTK frame");
+                continue;
+            }
+            let Some(&mine) = ours.get(key) else {
+                failures.push(format!("{key}: missing in wetdem's run"));
+                continue;
+            };
+            let (d, tol) = (
+                measure(key, mine) - measure(key, value),
+                tolerance(key, &seeds),
+            );
+            if d.abs() > tol {
+                failures.push(format!(
+                    "{key}: wetdem {mine}, LIGGGHTS {value} (|Δ| {:.3} > {tol:.3})",
+                    d.abs()
+                ));
+            }
+        }
+        assert!(failures.is_empty(), "{deck}:\n{}", failures.join("\n"));
+    }
+
+    #[test]
+    fn cohesion() {
+        compare("cohesion", "in.cohesion");
+    }
+
+    #[test]
+    fn no_cohesion() {
+        compare("cohesion", "in.noCohesion");
+    }
+
+    #[test]
+    fn new_models() {
+        compare("contactModels", "in.newModels");
+    }
+
+    #[test]
+    fn no_hysteresis() {
+        compare("hysteresis", "in.noHysteresis");
+    }
+
+    #[test]
+    fn hysteresis() {
+        compare("hysteresis", "in.hysteresis");
+    }
+
+    #[test]
+    fn packing() {
+        compare("packing", "in.packing");
+    }
+}

@@ -16,7 +16,17 @@ const DEFAULT_RADIUS: f64 = 0.5;
 /// See [`DEFAULT_RADIUS`].
 const DEFAULT_DENSITY: f64 = 1.0;
 
-/// `create_atoms TYPE single X Y Z | box | region ID [units box|lattice]`.
+/// Attempts per particle of `create_atoms random` before giving up (a region of almost no
+/// volume inside the box would otherwise loop forever).
+const RANDOM_TRIES: usize = 1_000_000;
+
+/// `create_atoms TYPE single X Y Z | box | region ID | random N SEED REGION|NULL
+/// [units box|lattice]` (create_atoms.html).
+///
+/// `random`: N points drawn one by one, `x_d = lo_d + u (hi_d - lo_d)` with `u` uniform in
+/// (0, 1) from a Park–Miller stream seeded with SEED (a prime above 10000, as LIGGGHTS asks),
+/// each redrawn until it lies in the region (NULL: anywhere in the box). The stream is not
+/// LIGGGHTS's, so the points differ from LIGGGHTS's; they are as uniform.
 pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     let domain = s.sim.domain.clone().ok_or_else(|| {
         a.command
@@ -52,7 +62,7 @@ pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
                 .create_atoms_points(domain.lo, domain.hi, region);
             (points, if style == "region" { 3 } else { 2 })
         }
-        _ => return Err(a.words[1].error("not supported yet: create_atoms random")),
+        _ => (random_points(s, &a, &domain)?, 5),
     };
     let mut units_lattice = true;
     let mut i = keywords_at;
@@ -101,6 +111,54 @@ pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     s.sim.particles_added();
     s.console.line(&format!("Created {created} atoms"));
     Ok(())
+}
+
+/// The points of `create_atoms TYPE random N SEED REGION|NULL` (see [`create_atoms`]).
+fn random_points(
+    s: &Session,
+    a: &Args,
+    domain: &crate::engine::domain::Domain,
+) -> DeckResult<Vec<Vec3>> {
+    let n = a.i64(2, "number of particles")?;
+    if n < 0 {
+        return Err(a.words[2].error(format!("the number of particles must be >= 0, found {n}")));
+    }
+    let seed = a.i64(3, "seed")?;
+    if !crate::engine::random::is_valid_seed(seed) {
+        return Err(a.words[3]
+            .error(format!(
+                "seed {seed} is not a prime number greater than 10000"
+            ))
+            .hint("LIGGGHTS asks for a prime seed above 10000, e.g. 15485863"));
+    }
+    let region_word = a.word(4, "region ID or NULL")?;
+    let ctx = RegionContext::new(None, None, &s.sim.regions);
+    let region = if region_word.text == "NULL" {
+        None
+    } else {
+        Some(ctx.region(region_word)?)
+    };
+    let mut random = crate::engine::random::ParkMiller::new(seed);
+    let span = domain.hi - domain.lo;
+    let mut points = Vec::with_capacity(n as usize);
+    for _ in 0..n {
+        let point = (0..RANDOM_TRIES).find_map(|_| {
+            let x = Vec3::new(
+                domain.lo.x + random.uniform() * span.x,
+                domain.lo.y + random.uniform() * span.y,
+                domain.lo.z + random.uniform() * span.z,
+            );
+            region.is_none_or(|r| r.contains(&x)).then_some(x)
+        });
+        let Some(x) = point else {
+            return Err(region_word.error(format!(
+                "no point of region '{}' found inside the box in {RANDOM_TRIES} random tries",
+                region_word.text
+            )));
+        };
+        points.push(x);
+    }
+    Ok(points)
 }
 
 /// Whether x lies in the box in every non-periodic dimension (shrink-wrapped faces count as
@@ -333,6 +391,48 @@ pub fn set(s: &mut Session, a: Args) -> DeckResult<()> {
     Ok(())
 }
 
+/// `velocity GROUP zero angular` (velocity.html): removes the group's rigid-body rotation
+/// about its centre of mass, as LAMMPS/LIGGGHTS do. With `r_k = x_k - x_cm` (unwrapped
+/// positions), the angular momentum `L = sum m_k r_k x v_k`, the inertia tensor
+/// `I = sum m_k (|r_k|^2 1 - r_k r_k^T)` and `w = I^-1 L` (0 when `I` is singular, e.g. one
+/// particle or a line of them), every velocity becomes `v_k - w x r_k`. Particle spins
+/// (`omega`) are not changed: they are not part of the group's orbital angular momentum.
+fn zero_angular_momentum(
+    p: &mut crate::engine::particles::Particles,
+    domain: &crate::engine::domain::Domain,
+    members: &[usize],
+) {
+    let mass: f64 = members.iter().map(|&k| p.mass[k]).sum();
+    if mass <= 0.0 {
+        return;
+    }
+    let unwrapped: Vec<Vec3> = members
+        .iter()
+        .map(|&k| domain.unwrap(&p.x[k], &p.image[k]))
+        .collect();
+    let xcm: Vec3 = members
+        .iter()
+        .zip(&unwrapped)
+        .map(|(&k, x)| x * p.mass[k])
+        .sum::<Vec3>()
+        / mass;
+    let mut momentum = Vec3::zeros();
+    let mut inertia = nalgebra::Matrix3::<f64>::zeros();
+    for (&k, x) in members.iter().zip(&unwrapped) {
+        let r = x - xcm;
+        momentum += (r.cross(&p.v[k])) * p.mass[k];
+        inertia +=
+            (nalgebra::Matrix3::identity() * r.norm_squared() - r * r.transpose()) * p.mass[k];
+    }
+    let w = inertia
+        .try_inverse()
+        .filter(|_| inertia.determinant() > 0.0)
+        .map_or(Vec3::zeros(), |inv| inv * momentum);
+    for (&k, x) in members.iter().zip(&unwrapped) {
+        p.v[k] -= w.cross(&(x - xcm));
+    }
+}
+
 /// `velocity GROUP set VX VY VZ | zero linear|angular | ramp ...` with `units box|lattice`
 /// (default lattice, as in LIGGGHTS) and `sum yes|no`.
 pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
@@ -392,7 +492,13 @@ pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
         "zero" => {
             let mode = a.choice(2, "what to zero", &["linear", "angular"])?;
             if mode == "angular" {
-                return Err(a.words[2].error("not supported yet: velocity zero angular"));
+                let domain = s.sim.domain.as_ref().ok_or_else(|| {
+                    a.command
+                        .error("velocity zero angular needs the box")
+                        .hint("create it with create_box or read_data")
+                })?;
+                zero_angular_momentum(&mut s.sim.particles, domain, &members);
+                return Ok(());
             }
             let p = &mut s.sim.particles;
             let mass: f64 = members.iter().map(|&k| p.mass[k]).sum();

@@ -1,9 +1,13 @@
-//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI [units box|lattice]`
-//! (displace_atoms.html): moves the group's particles.
+//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI | random DX DY DZ SEED
+//! [units box|lattice]` (displace_atoms.html): moves the group's particles.
 //!
 //! * `move`: `x += (DX, DY, DZ)`.
 //! * `ramp`: `x[DDIM] += DLO + f (DHI - DLO)` with `f = (x[DIM] - CLO) / (CHI - CLO)` clamped
 //!   to 0..1, so particles below CLO move by DLO, above CHI by DHI.
+//! * `random`: `x_d += D_d (2 u - 1)` with `u` uniform in (0, 1), three draws per particle in
+//!   particle order from a Park–Miller stream seeded with SEED (a positive integer), so each
+//!   coordinate moves by at most its `D_d`. LAMMPS reseeds its generator per atom from SEED
+//!   and the position; the stream here differs, the distribution is the same.
 //!
 //! Distances are in lattice spacings by default (`units lattice`, as in LIGGGHTS), in length
 //! units with `units box`. Afterwards periodic positions are wrapped into the box (counting
@@ -14,6 +18,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::domain::Boundary;
 use crate::engine::particles::Vec3;
+use crate::engine::random::ParkMiller;
 use crate::session::Session;
 
 /// `displace_atoms GROUP STYLE ARGS [units box|lattice]`.
@@ -27,6 +32,7 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     let n_args = match style {
         "move" => 3,
         "ramp" => 6,
+        "random" => 4,
         other => return Err(a.words[1].error(format!("not supported yet: displace_atoms {other}"))),
     };
     let mut lattice = true;
@@ -58,6 +64,22 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
         );
         for &k in &members {
             p.x[k] += d;
+        }
+    } else if style == "random" {
+        let d = Vec3::new(
+            a.f64(2, "dx")? * scale.x,
+            a.f64(3, "dy")? * scale.y,
+            a.f64(4, "dz")? * scale.z,
+        );
+        let seed = a.i64(5, "seed")?;
+        if seed <= 0 {
+            return Err(a.words[5].error(format!("seed must be a positive integer, found {seed}")));
+        }
+        let mut random = ParkMiller::new(seed);
+        for &k in &members {
+            for dim in 0..3 {
+                p.x[k][dim] += d[dim] * (2.0 * random.uniform() - 1.0);
+            }
         }
     } else {
         let dim = |k: usize, what: &str| -> DeckResult<usize> {

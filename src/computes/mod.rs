@@ -7,6 +7,7 @@ pub mod erotate_sphere;
 pub mod erotate_sphere_atom;
 pub mod ke;
 pub mod ke_atom;
+pub mod pair_gran_local;
 pub mod property_atom;
 pub mod reduce;
 
@@ -38,6 +39,16 @@ pub trait Compute: Send + Sync {
     /// The shape of its per-particle output: `None` if it has none, `Some(0)` for one value
     /// per particle (`c_ID`), `Some(n)` for an array of n columns (`c_ID[1]` .. `c_ID[n]`).
     fn per_atom_columns(&self) -> Option<usize> {
+        None
+    }
+    /// The number of columns of its local array (one row per entry, e.g. per contact;
+    /// `c_ID[k]` in `dump local`), if it has one.
+    fn local_columns(&self, _sim: &Simulation) -> Option<usize> {
+        None
+    }
+    /// Its local array, row by row (`local_columns` values per entry); None when it cannot
+    /// be computed now (e.g. before the first run has built the contact model).
+    fn local(&self, _sim: &Simulation) -> Option<Vec<f64>> {
         None
     }
     /// The atom-style variables (names without `v_`) whose per-particle values its global
@@ -88,6 +99,11 @@ pub fn registry() -> Registry<ComputeCtor> {
         )
         .add("ke", ke::USAGE, ke::new)
         .add("ke/atom", ke_atom::USAGE, ke_atom::new)
+        .add(
+            "pair/gran/local",
+            pair_gran_local::USAGE,
+            pair_gran_local::new,
+        )
         .add("property/atom", property_atom::USAGE, property_atom::new)
         .add("reduce", reduce::USAGE, reduce::new);
     r

@@ -4,7 +4,8 @@
 //!
 //! Inputs: `x y z vx vy vz fx fy fz`; `c_ID` / `c_ID[N]` (a per-atom vector / column N of a
 //! per-atom array of a compute); `f_NAME` / `f_NAME[K]` (a per-particle property created by
-//! a fix, component K counted from 0 as LIGGGHTS's tutorials write `f_heatFlux[0]`);
+//! a fix: `f_NAME` or `f_NAME[0]` for one value per particle, components `f_NAME[1..]` of a
+//! vector, as LIGGGHTS 3.8's compute reduce and dumps read them);
 //! `v_NAME` (an atom-style variable).
 //!
 //! `sum` adds the values in particle order; `ave` divides the sum by the number of group
@@ -146,25 +147,10 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
             }
         } else if let Some(rest) = text.strip_prefix("f_") {
             let (name, index) = reference(word, rest, 0)?;
-            let props = &sim.particles.properties;
-            let column = props.get(&name).ok_or_else(|| {
-                word.error(format!(
-                    "no per-particle property '{name}' exists{}",
-                    did_you_mean(&name, props.names())
-                ))
-            })?;
-            let k = match index {
-                None if column.width == 1 => 0,
-                Some(k) if k < column.width => k,
-                _ => {
-                    return Err(word.error(format!(
-                        "property {name} has {} component(s), indexed from 0: f_{name}[0] .. \
-                         f_{name}[{}]",
-                        column.width,
-                        column.width - 1
-                    )))
-                }
-            };
+            let (_, k) = sim
+                .per_atom_property(&name, index)
+                .map_err(|m| word.error(m))?;
+            let name = sim.property_name(&name).to_string();
             Input::Property { name, k }
         } else if let Some(name) = text.strip_prefix("v_") {
             variables.push(name.to_string());

@@ -15,7 +15,7 @@ use super::spec::ModelSpec;
 use super::surface;
 use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
-use super::{ForceField, HistorySlot};
+use super::{ForceField, HistorySlot, PairContact};
 use rayon::prelude::*;
 
 /// Lists shorter than this run the serial loop: below it, spreading the work over threads
@@ -71,6 +71,8 @@ pub struct Kernel<N, T, R, C> {
     ntypes: usize,
     slots: Vec<HistorySlot>,
     range_factor: f64,
+    /// Group bit of the `fix freeze` particles (0: none), see [`ForceField::set_frozen_group`].
+    frozen_bit: u32,
 }
 
 impl<N, T, R, C> Kernel<N, T, R, C>
@@ -100,6 +102,7 @@ where
             ntypes,
             slots,
             range_factor,
+            frozen_bit: 0,
         }
     }
 
@@ -202,6 +205,23 @@ where
         has_force.then_some(acc)
     }
 
+    /// `m* = m_i m_j / (m_i + m_j)`; a frozen partner counts as infinitely heavy, so
+    /// `m* = m_j` if i is frozen and `m* = m_i` if j is (fix_freeze.html: the granular pair
+    /// styles compute interactions with frozen particles "as if the frozen particle has
+    /// infinite mass"; LIGGGHTS 3.8 checked with a ball hitting a frozen one, which rebounds
+    /// with the requested restitution coefficient).
+    #[inline]
+    fn effective_mass(&self, p: &Particles, i: usize, j: usize) -> f64 {
+        let (mi, mj) = (p.mass[i], p.mass[j]);
+        if p.mask[j] & self.frozen_bit != 0 {
+            mi
+        } else if p.mask[i] & self.frozen_bit != 0 {
+            mj
+        } else {
+            mi * mj / (mi + mj)
+        }
+    }
+
     /// One pair (i, j) with separation `delta = x_i - x_j` (see [`pair_delta`]): contact iff
     /// `r² < (R_i+R_j)²` (strict, doc 1.4), near iff `r² < ((f² (R_i+R_j)) (R_i+R_j))` with
     /// the range factor f > 1. Returns the force/torque increments, `None` if none.
@@ -251,7 +271,7 @@ where
             radj,
             radsum,
             reff: radi * radj / (radi + radj),
-            meff: mi * mj / (mi + mj),
+            meff: self.effective_mass(p, i, j),
             mi,
             mj,
             omega_i: p.omega[i],
@@ -341,6 +361,10 @@ where
         &self.spec
     }
 
+    fn set_frozen_group(&mut self, group_bit: u32) {
+        self.frozen_bit = group_bit;
+    }
+
     fn history_slots(&self) -> &[HistorySlot] {
         &self.slots
     }
@@ -395,6 +419,40 @@ where
             }
         }
         self.cohesion.end(scratch, p);
+    }
+
+    fn pair_contacts(
+        &self,
+        p: &Particles,
+        pairs: &PairList,
+        domain: &Domain,
+        dt: f64,
+    ) -> Vec<PairContact> {
+        let step = Step { dt, update: false };
+        let mut scratch = self.cohesion.begin(p);
+        let mut out = Vec::new();
+        for i in 0..pairs.owners().min(p.len()) {
+            for k in pairs.range_of(i) {
+                let j = pairs.partner(k);
+                let delta = pair_delta(domain, &p.x[i], &p.x[j]);
+                let radsum = p.radius[i] + p.radius[j];
+                if delta.norm_squared() >= radsum * radsum {
+                    continue;
+                }
+                let mut history = pairs.history(k).to_vec();
+                let stored = history.clone();
+                if let Some(forces) = self.pair(p, i, j, delta, &mut history, &mut scratch, step) {
+                    out.push(PairContact {
+                        i,
+                        j,
+                        delta,
+                        forces,
+                        history: stored,
+                    });
+                }
+            }
+        }
+        out
     }
 
     fn compute_wall(

@@ -12,8 +12,9 @@
 //! Units: SI throughout (m, kg, s, N, Pa); the models themselves are unit-agnostic except
 //! for LIGGGHTS's SI/CGS sanity limits on material values.
 //!
-//! Not modelled (LIGGGHTS features that change `m*`): `fix freeze` groups and rigid bodies;
-//! `m* = m_i m_j/(m_i + m_j)` always (walls: `m_i`).
+//! Effective mass: `m* = m_i m_j/(m_i + m_j)`, walls `m_i`; a particle of the `fix freeze`
+//! group counts as infinitely heavy (`m*` = the partner's mass, [`ForceField::set_frozen_group`]).
+//! Not modelled: rigid bodies (multisphere), which LIGGGHTS also lets change `m*`.
 
 pub mod cohesion;
 pub mod kernel;
@@ -58,11 +59,30 @@ pub enum HistorySlot {
     Antisymmetric,
 }
 
+/// One touching pair as [`ForceField::pair_contacts`] reports it.
+#[derive(Clone, Debug)]
+pub struct PairContact {
+    /// First particle (index).
+    pub i: usize,
+    /// Second particle (index).
+    pub j: usize,
+    /// `x_i - x_j` with the periodic minimum image (m).
+    pub delta: crate::engine::particles::Vec3,
+    /// Force and torque on i (and j) from this contact.
+    pub forces: record::Forces,
+    /// The stored contact history (the model's layout, [`ForceField::history_slots`]).
+    pub history: Vec<f64>,
+}
+
 /// A contact model ready to compute forces: what the engine calls each step. Built once by
 /// [`build`]; the pair style and every `fix wall/gran` have their own.
 pub trait ForceField: Send + Sync {
     /// The model specification it was built from.
     fn spec(&self) -> &ModelSpec;
+
+    /// Makes the particles in `group_bit` (0: none) infinitely heavy in pair contacts: their
+    /// partner's mass becomes `m*` (the `fix freeze` group, found by the run set-up).
+    fn set_frozen_group(&mut self, group_bit: u32);
 
     /// The sign rule of each per-contact history value; its length is the history length.
     fn history_slots(&self) -> &[HistorySlot];
@@ -99,6 +119,17 @@ pub trait ForceField: Send + Sync {
         dt: f64,
         update_history: bool,
     );
+
+    /// The touching listed pairs (`r < R_i + R_j`) with the force and torque each exerts on
+    /// its first particle, evaluated from the current state as the `run` set-up evaluates
+    /// them (histories read, not advanced), for `compute pair/gran/local`. In list order.
+    fn pair_contacts(
+        &self,
+        p: &Particles,
+        pairs: &PairList,
+        domain: &Domain,
+        dt: f64,
+    ) -> Vec<PairContact>;
 
     /// One primitive wall (LIGGGHTS `FixWallGran::post_force`) for the particles in
     /// `group_bit`, in particle order, with the rules of doc 1.4 (`gap > wall.cutneighmax`:

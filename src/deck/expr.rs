@@ -2261,7 +2261,10 @@ impl<'s> Grammar<'s> {
                 };
                 return self.fail(open, what.into());
             }
-            let (after, index) = self.index(open)?;
+            // `f_NAME[0]` is a per-particle property with one value per particle, as
+            // LIGGGHTS's dumps and compute reduce read it (its variables refuse it).
+            let zero_ok = kind == RefKind::Of(Provider::Fix) && indices.is_empty();
+            let (after, index) = self.index_from(open, zero_ok)?;
             indices.push(index);
             rest = after;
         }
@@ -2291,6 +2294,11 @@ impl<'s> Grammar<'s> {
 
     /// `[N]` with N a positive integer; `at` starts at the `[`.
     fn index(&self, at: &'s str) -> Parsed<'s, usize> {
+        self.index_from(at, false)
+    }
+
+    /// `[N]` with N a positive integer, or 0 too if `zero_ok`; `at` starts at the `[`.
+    fn index_from(&self, at: &'s str, zero_ok: bool) -> Parsed<'s, usize> {
         let inner = skip_ws(&at[1..]);
         let Ok((after, digits)) = digit1::<&str, Failure>(inner) else {
             return self.fail(
@@ -2304,7 +2312,7 @@ impl<'s> Grammar<'s> {
         let Ok(value) = digits.parse::<usize>() else {
             return self.fail(inner, format!("index {digits} is too large"));
         };
-        if value == 0 {
+        if value == 0 && !zero_ok {
             return self.fail(
                 inner,
                 "index between brackets must be positive (they count from 1)".into(),

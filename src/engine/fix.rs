@@ -180,6 +180,12 @@ pub trait Fix: Send {
     /// After the step.
     fn end_of_step(&mut self, _ctx: &mut StepContext) {}
 
+    /// The group (bit) whose particles the contact models treat as infinitely heavy
+    /// (`fix freeze`), if this fix holds one.
+    fn frozen_group(&self) -> Option<u32> {
+        None
+    }
+
     /// The fix's global scalar (`f_ID`), if it has one.
     fn scalar(&self, _particles: &Particles) -> Option<f64> {
         None

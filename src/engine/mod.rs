@@ -129,7 +129,7 @@ impl Default for Simulation {
             fixes: Vec::new(),
             computes: IndexMap::new(),
             pair: None,
-            lost_policy: run::LostPolicy::Error,
+            lost_policy: run::LostPolicy::Ignore,
             reports: Vec::new(),
             started: Instant::now(),
         }

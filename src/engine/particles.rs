@@ -18,6 +18,8 @@ pub struct Column {
     pub width: usize,
     /// `width * len` values.
     pub values: Vec<f64>,
+    /// The `width` values a newly added particle starts with.
+    pub defaults: Vec<f64>,
 }
 
 /// The optional per-particle quantities, by name (`Temp`, `surfaceLiquidContent`, ...).
@@ -109,7 +111,7 @@ impl Particles {
     }
 
     /// Adds a particle at rest in group `all`; returns its index. Mass from density and
-    /// radius: m = 4/3 pi r^3 rho. Optional columns get zeros (their owners set defaults).
+    /// radius: m = 4/3 pi r^3 rho. Optional columns get their default values.
     pub fn push(&mut self, p: NewParticle) -> usize {
         let id = if p.id > 0 { p.id } else { self.max_id + 1 };
         self.max_id = self.max_id.max(id);
@@ -127,7 +129,7 @@ impl Particles {
         self.mass.push(sphere_mass(p.radius, p.density));
         self.image.push([0; 3]);
         for column in self.properties.columns.values_mut() {
-            column.values.extend(std::iter::repeat_n(0.0, column.width));
+            column.values.extend_from_slice(&column.defaults);
         }
         self.index_of_id.insert(id, index);
         index
@@ -167,15 +169,22 @@ impl Particles {
     }
 
     /// Creates (or returns) the optional column `name` with `width` values per particle,
-    /// filled with `initial`.
+    /// filled with `initial` (also the value new particles get).
     pub fn add_property(&mut self, name: &str, width: usize, initial: f64) -> &mut Column {
+        self.add_property_with(name, &vec![initial; width])
+    }
+
+    /// Creates (or returns) the optional column `name` with one value per entry of
+    /// `defaults` per particle; every particle, present or added later, starts with them.
+    pub fn add_property_with(&mut self, name: &str, defaults: &[f64]) -> &mut Column {
         let n = self.len();
         self.properties
             .columns
             .entry(name.to_string())
             .or_insert_with(|| Column {
-                width,
-                values: vec![initial; n * width],
+                width: defaults.len(),
+                values: defaults.repeat(n),
+                defaults: defaults.to_vec(),
             })
     }
 

@@ -282,7 +282,8 @@ impl Simulation {
         id: &str,
         index: Option<usize>,
     ) -> Result<(&super::particles::Column, usize), String> {
-        let column = self.particles.properties.get(id).ok_or_else(|| {
+        let name = self.property_name(id);
+        let column = self.particles.properties.get(name).ok_or_else(|| {
             format!(
                 "f_{id}: no per-particle property '{id}' exists{}",
                 crate::deck::suggest::did_you_mean(id, self.particles.properties.names())
@@ -302,6 +303,20 @@ impl Simulation {
                 "f_{id}[{k}]: the property has {w} components, numbered from 1"
             )),
         }
+    }
+
+    /// The per-particle property `f_ID` reads: the property NAME of a
+    /// `fix ID group property/atom NAME ...`, else the property called `id` (those created by
+    /// other fixes, e.g. `Temp` of heat/gran).
+    pub fn property_name<'a>(&'a self, id: &'a str) -> &'a str {
+        self.fixes
+            .iter()
+            .filter(|f| f.id() == id)
+            .find_map(|f| {
+                f.as_any()?
+                    .downcast_ref::<crate::fixes::property_atom::PropertyAtom>()
+            })
+            .map_or(id, |fix| fix.name.as_str())
     }
 
     /// Particle i's value of `f_NAME` / `f_NAME[k]` (see [`Self::per_atom_property`]).

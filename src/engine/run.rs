@@ -53,14 +53,16 @@ pub trait RunOutput {
     fn message(&mut self, message: &Message);
 }
 
-/// What LIGGGHTS lost particles do (`thermo_modify lost`).
+/// What LIGGGHTS lost particles do (`thermo_modify lost`). The default is `Ignore`, as in
+/// LIGGGHTS 3.8 (observed: a particle leaving through a fixed face is dropped without a
+/// message; the manual's "error" default is LAMMPS's).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LostPolicy {
-    /// Stop the run with an error naming the particle (the default).
+    /// Stop the run with an error naming the first particle, its position and the step.
     Error,
-    /// Remove them with a warning.
+    /// Remove them with a warning naming the first particle, its position and the step.
     Warn,
-    /// Remove them silently.
+    /// Remove them silently (the default).
     Ignore,
 }
 
@@ -244,8 +246,14 @@ impl Simulation {
                     "pair_style gran needs 'pair_coeff * *' before a run",
                 ));
             }
-            let field = contact::build(&pair.spec, &self.global_properties, self.ntypes, si)
+            let mut field = contact::build(&pair.spec, &self.global_properties, self.ntypes, si)
                 .map_err(|m| Diagnostic::error(format!("pair_style gran: {m}")))?;
+            field.set_frozen_group(
+                self.fixes
+                    .iter()
+                    .find_map(|f| f.frozen_group())
+                    .unwrap_or(0),
+            );
             if pair
                 .list
                 .as_ref()

@@ -10,10 +10,9 @@
 //! (force units, extensive), from the last step (zero before the first run).
 //!
 //! LIGGGHTS's granular pair styles also treat a frozen particle as infinitely heavy: for a
-//! contact with a frozen particle `m*` is the mass of the other one (doc 1.2). wetdem's
-//! contact models (src/contact) always use `m* = m_i m_j / (m_i + m_j)`, so the damping of
-//! such contacts is weaker than in LIGGGHTS; reproducing it needs the frozen group in the
-//! pair kernel. As in LIGGGHTS only one freeze fix may exist.
+//! contact with a frozen particle `m*` is the mass of the other one (doc 1.2); the fix
+//! announces its group through [`Fix::frozen_group`] and the pair kernel uses it. As in
+//! LIGGGHTS only one freeze fix may exist.
 
 use super::FixHeader;
 use crate::deck::args::Args;
@@ -57,6 +56,10 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
 impl Fix for Freeze {
     fn id(&self) -> &str {
         &self.id
+    }
+
+    fn frozen_group(&self) -> Option<u32> {
+        Some(self.group_bit)
     }
 
     fn style(&self) -> &'static str {

@@ -12,6 +12,7 @@ pub mod nve_limit;
 pub mod nve_sphere;
 pub mod particledistribution_discrete;
 pub mod particletemplate_sphere;
+pub mod property_atom;
 pub mod property_global;
 pub mod setforce;
 pub mod viscous;
@@ -80,6 +81,7 @@ pub fn registry() -> Registry<FixCtor> {
             particletemplate_sphere::USAGE,
             particletemplate_sphere::new,
         )
+        .add("property/atom", property_atom::USAGE, property_atom::new)
         .add(
             "property/global",
             property_global::USAGE,

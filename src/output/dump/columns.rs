@@ -153,6 +153,19 @@ pub enum Values {
 }
 
 impl Values {
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        match self {
+            Values::Int(v) => v.len(),
+            Values::Real(v) => v.len(),
+        }
+    }
+
+    /// Whether there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// Row k as a real number.
     pub fn real(&self, k: usize) -> f64 {
         match self {

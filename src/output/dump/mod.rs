@@ -24,6 +24,7 @@
 pub mod columns;
 pub mod custom;
 pub mod custom_vtk;
+pub mod local;
 pub mod reader;
 
 use crate::deck::args::Args;
@@ -81,6 +82,11 @@ pub trait DumpStyle: Send {
     fn file_per_frame(&self) -> bool {
         false
     }
+    /// The frame's values when its rows are not the group's particles but a compute's
+    /// entries (dump local), one entry per value word; None for per-particle styles.
+    fn entries(&self, _sim: &Simulation) -> Option<Result<Vec<Values>, String>> {
+        None
+    }
     /// The bytes of one frame.
     fn render(&self, frame: &Frame) -> Result<Vec<u8>, String>;
     /// A second file written with each frame (custom/vtk's bounding box): the text that is
@@ -102,11 +108,9 @@ pub type DumpCtor = fn(&DumpHeader, Args, &Simulation) -> DeckResult<Box<dyn Dum
 /// The table of dump styles.
 pub fn registry() -> Registry<DumpCtor> {
     let mut r: Registry<DumpCtor> = Registry::new("dump style", "dump", liggghts_names::DUMPS);
-    r.add("custom", custom::USAGE, custom::new).add(
-        "custom/vtk",
-        custom_vtk::USAGE,
-        custom_vtk::new,
-    );
+    r.add("custom", custom::USAGE, custom::new)
+        .add("custom/vtk", custom_vtk::USAGE, custom_vtk::new)
+        .add("local", local::USAGE, local::new);
     r
 }
 
@@ -374,10 +378,16 @@ impl Dump {
             .as_ref()
             .ok_or_else(|| self.file.error("a dump needs the box"))?;
         let columns = self.style.columns();
-        let values = columns
-            .iter()
-            .map(|c| columns::evaluate(c, &rows, sim, vars))
-            .collect::<Result<Vec<_>, _>>()?;
+        let values = match self.style.entries(sim) {
+            Some(entries) => {
+                rows.clear();
+                entries.map_err(|m| self.file.error(m))?
+            }
+            None => columns
+                .iter()
+                .map(|c| columns::evaluate(c, &rows, sim, vars))
+                .collect::<Result<Vec<_>, _>>()?,
+        };
         let frame = Frame {
             step: sim.step,
             lo: domain.lo,
