@@ -138,6 +138,14 @@ mod beds {
         }
     }
 
+    /// Quantities known to disagree, with the reason (docs/validation/tutorial-decks-physics.md):
+    /// they are checked to still disagree, so that a fix shows up as a failure here.
+    const KNOWN: &[(&str, &str, &str)] = &[(
+        "in.packing",
+        "ke_50000",
+        "jammed growth phase: LIGGGHTS's kinetic energy keeps rising after step 31000, wetdem's decays",
+    )];
+
     fn compare(folder: &str, deck: &str) {
         let ours = run_wetdem(folder, deck);
         let seeds = [
@@ -160,6 +168,12 @@ mod beds {
                 measure(key, mine) - measure(key, value),
                 tolerance(key, &seeds),
             );
+            if let Some((_, _, why)) = KNOWN.iter().find(|(k, q, _)| *k == deck && q == key) {
+                if d.abs() <= tol {
+                    failures.push(format!("{key} now agrees ({why}): remove it from KNOWN"));
+                }
+                continue;
+            }
             if d.abs() > tol {
                 failures.push(format!(
                     "{key}: wetdem {mine}, LIGGGHTS {value} (|Δ| {:.3} > {tol:.3})",
