@@ -87,21 +87,8 @@ impl DumpStyle for Custom {
     }
 
     fn render(&self, frame: &Frame) -> Result<Vec<u8>, String> {
-        let mut out = String::new();
         let n = frame.rows();
-        let _ = write!(
-            out,
-            "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{n}\nITEM: BOX BOUNDS {} {} {}\n",
-            frame.step, frame.boundary[0], frame.boundary[1], frame.boundary[2]
-        );
-        for d in 0..3 {
-            let _ = writeln!(
-                out,
-                "{} {}",
-                format_g(frame.lo[d], 6),
-                format_g(frame.hi[d], 6)
-            );
-        }
+        let mut out = super::text_header(frame, "ATOMS", n);
         out.push_str("ITEM: ATOMS ");
         for c in frame.columns {
             out.push_str(c.name());

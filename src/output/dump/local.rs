@@ -169,20 +169,7 @@ impl DumpStyle for Local {
 
     fn render(&self, frame: &Frame) -> Result<Vec<u8>, String> {
         let n = frame.values.first().map_or(0, Values::len);
-        let mut out = String::new();
-        let _ = write!(
-            out,
-            "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{n}\nITEM: BOX BOUNDS {} {} {}\n",
-            frame.step, frame.boundary[0], frame.boundary[1], frame.boundary[2]
-        );
-        for d in 0..3 {
-            let _ = writeln!(
-                out,
-                "{} {}",
-                format_g(frame.lo[d], 6),
-                format_g(frame.hi[d], 6)
-            );
-        }
+        let mut out = super::text_header(frame, "ENTRIES", n);
         out.push_str("ITEM: ENTRIES ");
         for w in &self.words {
             out.push_str(&w.text);

@@ -67,6 +67,24 @@ impl Frame<'_> {
     }
 }
 
+/// The start of a frame of LIGGGHTS's text dumps (custom, local): `ITEM: TIMESTEP`, the
+/// step, `ITEM: NUMBER OF <what>`, `n`, `ITEM: BOX BOUNDS` with the boundary letters and the
+/// box (`%g %g` per dimension).
+pub fn text_header(frame: &Frame, what: &str, n: usize) -> String {
+    let mut out = format!(
+        "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF {what}\n{n}\nITEM: BOX BOUNDS {} {} {}\n",
+        frame.step, frame.boundary[0], frame.boundary[1], frame.boundary[2]
+    );
+    for d in 0..3 {
+        out.push_str(&format!(
+            "{} {}\n",
+            crate::deck::numfmt::format_g(frame.lo[d], 6),
+            crate::deck::numfmt::format_g(frame.hi[d], 6)
+        ));
+    }
+    out
+}
+
 /// What a dump style does.
 pub trait DumpStyle: Send {
     /// The style name.
