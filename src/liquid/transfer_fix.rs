@@ -63,7 +63,7 @@ impl Fix for LiquidTransfer {
             )));
         }
         column.values.fill(initial);
-        column.default = initial;
+        column.defaults.fill(initial);
         self.initial = Some(initial);
         Ok(())
     }

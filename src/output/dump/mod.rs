@@ -24,6 +24,7 @@
 pub mod columns;
 pub mod custom;
 pub mod custom_vtk;
+pub mod local;
 pub mod reader;
 
 use crate::deck::args::Args;
@@ -66,6 +67,24 @@ impl Frame<'_> {
     }
 }
 
+/// The start of a frame of LIGGGHTS's text dumps (custom, local): `ITEM: TIMESTEP`, the
+/// step, `ITEM: NUMBER OF <what>`, `n`, `ITEM: BOX BOUNDS` with the boundary letters and the
+/// box (`%g %g` per dimension).
+pub fn text_header(frame: &Frame, what: &str, n: usize) -> String {
+    let mut out = format!(
+        "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF {what}\n{n}\nITEM: BOX BOUNDS {} {} {}\n",
+        frame.step, frame.boundary[0], frame.boundary[1], frame.boundary[2]
+    );
+    for d in 0..3 {
+        out.push_str(&format!(
+            "{} {}\n",
+            crate::deck::numfmt::format_g(frame.lo[d], 6),
+            crate::deck::numfmt::format_g(frame.hi[d], 6)
+        ));
+    }
+    out
+}
+
 /// What a dump style does.
 pub trait DumpStyle: Send {
     /// The style name.
@@ -80,6 +99,11 @@ pub trait DumpStyle: Send {
     /// Whether every frame must go to its own file (the name then needs a `*`).
     fn file_per_frame(&self) -> bool {
         false
+    }
+    /// The frame's values when its rows are not the group's particles but a compute's
+    /// entries (dump local), one entry per value word; None for per-particle styles.
+    fn entries(&self, _sim: &Simulation) -> Option<Result<Vec<Values>, String>> {
+        None
     }
     /// The bytes of one frame.
     fn render(&self, frame: &Frame) -> Result<Vec<u8>, String>;
@@ -102,11 +126,9 @@ pub type DumpCtor = fn(&DumpHeader, Args, &Simulation) -> DeckResult<Box<dyn Dum
 /// The table of dump styles.
 pub fn registry() -> Registry<DumpCtor> {
     let mut r: Registry<DumpCtor> = Registry::new("dump style", "dump", liggghts_names::DUMPS);
-    r.add("custom", custom::USAGE, custom::new).add(
-        "custom/vtk",
-        custom_vtk::USAGE,
-        custom_vtk::new,
-    );
+    r.add("custom", custom::USAGE, custom::new)
+        .add("custom/vtk", custom_vtk::USAGE, custom_vtk::new)
+        .add("local", local::USAGE, local::new);
     r
 }
 
@@ -374,10 +396,16 @@ impl Dump {
             .as_ref()
             .ok_or_else(|| self.file.error("a dump needs the box"))?;
         let columns = self.style.columns();
-        let values = columns
-            .iter()
-            .map(|c| columns::evaluate(c, &rows, sim, vars))
-            .collect::<Result<Vec<_>, _>>()?;
+        let values = match self.style.entries(sim) {
+            Some(entries) => {
+                rows.clear();
+                entries.map_err(|m| self.file.error(m))?
+            }
+            None => columns
+                .iter()
+                .map(|c| columns::evaluate(c, &rows, sim, vars))
+                .collect::<Result<Vec<_>, _>>()?,
+        };
         let frame = Frame {
             step: sim.step,
             lo: domain.lo,
