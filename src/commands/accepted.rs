@@ -1,7 +1,5 @@
 //! Commands LIGGGHTS decks carry that have no meaning in wetdem's shared-memory engine.
 //! They are checked for the forms LIGGGHTS accepts and otherwise do nothing:
-//! - `atom_modify map array|hash`: wetdem always maps IDs to particles; `sort` is done by the
-//!   engine's own spatial sorting.
 //! - `newton on|off`: wetdem computes each contact once and applies it to both particles.
 //! - `communicate single|multi vel yes`: there are no MPI ghost exchanges; periodic images
 //!   always carry velocities.
@@ -10,30 +8,6 @@
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::session::Session;
-
-/// `atom_modify map array|hash [first G] [sort N BINSIZE]`
-pub fn atom_modify(_: &mut Session, a: Args) -> DeckResult<()> {
-    a.expect_count(1, usize::MAX)?;
-    let mut i = 0;
-    while i < a.len() {
-        match a.choice(i, "atom_modify keyword", &["map", "first", "sort"])? {
-            "map" => {
-                a.choice(i + 1, "map style", &["array", "hash"])?;
-                i += 2;
-            }
-            "first" => {
-                a.text(i + 1, "group name")?;
-                i += 2;
-            }
-            _ => {
-                a.count(i + 1, "sort frequency")?;
-                a.f64(i + 2, "sort bin size")?;
-                i += 3;
-            }
-        }
-    }
-    Ok(())
-}
 
 /// `newton on|off [on|off]`
 pub fn newton(_: &mut Session, a: Args) -> DeckResult<()> {

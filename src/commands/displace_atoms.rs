@@ -1,9 +1,13 @@
-//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI [units box|lattice]`
+//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI | random DX DY DZ SEED [units box|lattice]`
 //! (displace_atoms.html): moves the group's particles.
 //!
 //! * `move`: `x += (DX, DY, DZ)`.
 //! * `ramp`: `x[DDIM] += DLO + f (DHI - DLO)` with `f = (x[DIM] - CLO) / (CHI - CLO)` clamped
 //!   to 0..1, so particles below CLO move by DLO, above CHI by DHI.
+//! * `random DX DY DZ SEED`: `x_d += D_d · 2 (u - 0.5)` with three uniform numbers `u` of a
+//!   generator reseeded from the particle's position ([`ParkMiller::at_position`]), as
+//!   LIGGGHTS does it, so the positions agree with LIGGGHTS's to the bit. SEED must be a
+//!   prime above 10000, as LIGGGHTS requires.
 //!
 //! Distances are in lattice spacings by default (`units lattice`, as in LIGGGHTS), in length
 //! units with `units box`. Afterwards periodic positions are wrapped into the box (counting
@@ -14,6 +18,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::domain::Boundary;
 use crate::engine::particles::Vec3;
+use crate::engine::random::{is_valid_seed, ParkMiller};
 use crate::session::Session;
 
 /// `displace_atoms GROUP STYLE ARGS [units box|lattice]`.
@@ -27,6 +32,7 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     let n_args = match style {
         "move" => 3,
         "ramp" => 6,
+        "random" => 4,
         other => return Err(a.words[1].error(format!("not supported yet: displace_atoms {other}"))),
     };
     let mut lattice = true;
@@ -58,6 +64,26 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
         );
         for &k in &members {
             p.x[k] += d;
+        }
+    } else if style == "random" {
+        let d = Vec3::new(
+            a.f64(2, "dx")? * scale.x,
+            a.f64(3, "dy")? * scale.y,
+            a.f64(4, "dz")? * scale.z,
+        );
+        let seed = a.i64(5, "seed")?;
+        if !is_valid_seed(seed) || seed > i64::from(i32::MAX) {
+            return Err(a.words[5]
+                .error(format!(
+                    "the seed must be a prime number above 10000, found {seed}"
+                ))
+                .hint("LIGGGHTS suggests 15485863, 15485867, 32452843, 32452867, 49979687"));
+        }
+        for &k in &members {
+            let mut g = ParkMiller::at_position(seed as i32, &[p.x[k].x, p.x[k].y, p.x[k].z]);
+            for dim in 0..3 {
+                p.x[k][dim] += d[dim] * 2.0 * (g.uniform_scaled() - 0.5);
+            }
         }
     } else {
         let dim = |k: usize, what: &str| -> DeckResult<usize> {

@@ -1,6 +1,7 @@
 //! Top-level commands: one function per command, registered by name in [`registry`].
 
 pub mod accepted;
+pub mod atom_modify;
 pub mod atoms;
 pub mod data_file;
 pub mod delete_atoms;
@@ -42,7 +43,7 @@ pub fn registry() -> Registry<CommandFn> {
         .add("dimension", "dimension 3", settings::dimension)
         .add("timestep", "timestep DT", settings::timestep)
         .add("reset_timestep", "reset_timestep N", settings::reset_timestep)
-        .add("atom_modify", "atom_modify map array|hash [sort N BINSIZE]", accepted::atom_modify)
+        .add("atom_modify", "atom_modify [map array|hash] [sort NFREQ BINSIZE] [first all]", atom_modify::atom_modify)
         .add("newton", "newton on|off [on|off]", accepted::newton)
         .add("communicate", "communicate single|multi [vel yes|no] [cutoff X]", accepted::communicate)
         .add("processors", "processors Px|* Py|* Pz|*", accepted::processors)
@@ -57,7 +58,7 @@ pub fn registry() -> Registry<CommandFn> {
         .add("set", "set atom|type|group|region ID KEYWORD VALUE ...", atoms::set)
         .add("velocity", "velocity GROUP set VX VY VZ | zero linear | ramp VDIM VLO VHI DIM CLO CHI [units box|lattice] [sum yes|no]", atoms::velocity)
         .add("delete_atoms", "delete_atoms group G | region R | overlap CUTOFF G1 G2 [compress yes|no] [mol yes|no]", delete_atoms::delete_atoms)
-        .add("displace_atoms", "displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI [units box|lattice]", displace_atoms::displace_atoms)
+        .add("displace_atoms", "displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI | random DX DY DZ SEED [units box|lattice]", displace_atoms::displace_atoms)
         .add("group", "group ID region R | type T... | id I... | subtract G1 G2... | union G... | intersect G... | delete | clear", group::group)
         .add("fix", "fix ID GROUP STYLE ARGS...", modify::fix)
         .add("unfix", "unfix ID", modify::unfix)

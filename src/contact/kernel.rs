@@ -322,11 +322,15 @@ where
             .iter()
             .position(|&k| k == 0 || k as usize > self.ntypes)
         {
-            panic!(
-                "particle {} has atom type {} but the contact model was built for {} types",
-                p.id[i], p.kind[i], self.ntypes
-            );
+            self.check_types_failed(p, i);
         }
+    }
+
+    fn check_types_failed(&self, p: &Particles, i: usize) -> ! {
+        panic!(
+            "particle {} has atom type {} but the contact model was built for {} types",
+            p.id[i], p.kind[i], self.ntypes
+        );
     }
 }
 
@@ -381,10 +385,15 @@ where
         }
         let mut scratch = self.cohesion.begin(p);
         let (offsets, partners, history, h) = pairs.parts_mut();
+        // Entry k's history is the k-th chunk of h values (h = 0: none).
+        let mut histories = history.chunks_exact_mut(h.max(1));
         for i in 0..offsets.len() - 1 {
-            for k in offsets[i]..offsets[i + 1] {
-                let j = partners[k];
-                let hist = &mut history[k * h..(k + 1) * h];
+            for &j in &partners[offsets[i]..offsets[i + 1]] {
+                let hist: &mut [f64] = if h == 0 {
+                    &mut []
+                } else {
+                    histories.next().expect("one history per entry")
+                };
                 let delta = pair_delta(domain, &p.x[i], &p.x[j]);
                 if let Some(acc) = self.pair(p, i, j, delta, hist, &mut scratch, step) {
                     p.f[i] += acc.fi;
@@ -402,7 +411,7 @@ where
         p: &mut Particles,
         wall: &PrimitiveWall,
         history: &mut WallHistory,
-        group_bit: u32,
+        near: &[usize],
         dt: f64,
         update_history: bool,
     ) {
@@ -424,17 +433,19 @@ where
             wall.wall_type,
             self.ntypes
         );
-        self.check_types(p);
+        if let Some(&i) = near
+            .iter()
+            .find(|&&i| p.kind[i] == 0 || p.kind[i] as usize > self.ntypes)
+        {
+            self.check_types_failed(p, i);
+        }
         let step = Step {
             dt,
             update: update_history,
         };
         let range_gap = self.range_factor - 1.0;
         let mut scratch = self.cohesion.begin(p);
-        for i in 0..p.len() {
-            if p.mask[i] & group_bit == 0 {
-                continue;
-            }
+        for &i in near {
             let radi = p.radius[i];
             let (gap, to_wall) = wall.resolve(&p.x[i], radi);
             if gap > wall.cutneighmax {

@@ -100,15 +100,16 @@ pub trait ForceField: Send + Sync {
         update_history: bool,
     );
 
-    /// One primitive wall (LIGGGHTS `FixWallGran::post_force`) for the particles in
-    /// `group_bit`, in particle order, with the rules of doc 1.4 (`gap > wall.cutneighmax`:
-    /// skipped; `gap <= 0`: contact; otherwise the history is zeroed).
+    /// One primitive wall (LIGGGHTS `FixWallGran::post_force`) for the particles of its
+    /// neighbour list `near` (increasing indices, see [`PrimitiveWall::neighbours`]), with
+    /// the rules of doc 1.4 (`gap > wall.cutneighmax`: skipped; `gap <= 0`: contact;
+    /// otherwise the history is zeroed).
     fn compute_wall(
         &self,
         p: &mut Particles,
         wall: &PrimitiveWall,
         history: &mut WallHistory,
-        group_bit: u32,
+        near: &[usize],
         dt: f64,
         update_history: bool,
     );

@@ -184,7 +184,8 @@ impl Sim {
                     }
                 }
                 PostForce::Wall(ff, wall, history) => {
-                    ff.compute_wall(&mut self.p, wall, history, 1, self.dt, update)
+                    let near = wall.neighbours(&self.p, 1);
+                    ff.compute_wall(&mut self.p, wall, history, &near, self.dt, update)
                 }
             }
         }

@@ -6,7 +6,7 @@
 use super::spec::ModelSpec;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
-use crate::engine::particles::Vec3;
+use crate::engine::particles::{Particles, Vec3};
 
 /// The geometry of a primitive wall. Axes are 0 = x, 1 = y, 2 = z.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -180,6 +180,22 @@ impl PrimitiveWall {
                 }
             }
         }
+    }
+
+    /// The wall's neighbour list: the particles in `group_bit` with `gap <= cutneighmax`
+    /// (increasing indices). LIGGGHTS keeps such a list per primitive wall, rebuilt at every
+    /// neighbour rebuild (doc 8). Until the next rebuild no particle moves more than half
+    /// the skin, so a particle left out can neither touch the wall nor come near enough to
+    /// have its wall history reset (it has none to reset: leaving contact it passed through
+    /// `0 < gap <= cutneighmax` while listed), and the forces are bitwise those of a pass
+    /// over all particles.
+    pub fn neighbours(&self, p: &Particles, group_bit: u32) -> Vec<usize> {
+        (0..p.len())
+            .filter(|&i| {
+                p.mask[i] & group_bit != 0
+                    && self.resolve(&p.x[i], p.radius[i]).0 <= self.cutneighmax
+            })
+            .collect()
     }
 
     /// Classifies a particle for the wall force pass (doc 1.4): `Far` if

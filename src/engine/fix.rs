@@ -100,6 +100,10 @@ pub struct StepContext<'a> {
     pub cut_neigh_max: f64,
     /// The neighbour skin (length).
     pub skin: f64,
+    /// Changes at every neighbour-list build (set-up builds included): a fix that keeps a
+    /// list of the particles near something (a wall) rebuilds it when this changes, as
+    /// LIGGGHTS's fixes do in `pre_neighbor`.
+    pub neighbor_generation: u64,
     /// The pair style's contact model, once a run has built it.
     pub pair: Option<&'a dyn ForceField>,
     /// Diagnostics raised during the step, reported by the run loop after the stage: warnings

@@ -5,12 +5,14 @@ pub mod domain;
 pub mod fix;
 pub mod global_properties;
 pub mod groups;
+pub mod id_map;
 pub mod lattice;
 pub mod neighbor;
 pub mod particles;
 pub mod query;
 pub mod random;
 pub mod run;
+pub mod sort;
 pub mod stability;
 
 use crate::computes::Compute;
@@ -89,6 +91,8 @@ pub struct Simulation {
     pub neighbor: NeighborSettings,
     /// Neighbour-list bookkeeping.
     pub neighbor_state: NeighborState,
+    /// Spatial sorting of the particles (`atom_modify sort`).
+    pub sort: sort::AtomSort,
     /// Fixes in definition order (the order they act in within each stage).
     pub fixes: Vec<Box<dyn Fix>>,
     /// Computes by ID.
@@ -126,6 +130,7 @@ impl Default for Simulation {
             global_properties: GlobalProperties::default(),
             neighbor: NeighborSettings::default(),
             neighbor_state: NeighborState::default(),
+            sort: sort::AtomSort::default(),
             fixes: Vec::new(),
             computes: IndexMap::new(),
             pair: None,

@@ -79,6 +79,9 @@ pub struct NeighborState {
     pub cut_neigh_max: f64,
     /// A fix asked for a rebuild at this step (insertion).
     forced: bool,
+    /// Counts every build (set-up builds included), so that holders of lists derived from
+    /// the positions (wall neighbour lists) know when to rebuild theirs.
+    pub generation: u64,
 }
 
 /// What the per-step neighbour check found.
@@ -101,6 +104,7 @@ impl NeighborState {
         self.r_hold.extend_from_slice(&p.radius);
         self.ago = 0;
         self.forced = false;
+        self.generation += 1;
     }
 
     /// Makes the next check rebuild, whatever `delay`, `every` and `once` say.
@@ -246,8 +250,10 @@ pub fn find_pairs(
         members[fill[c]] = i as u32;
         fill[c] += 1;
     }
+    let order = PartnerOrder::new(domain, cutoff);
     let mut pairs = Vec::new();
     let mut neighbours = Vec::with_capacity(27);
+    let mut mine = Vec::new();
     for i in 0..n {
         let ci = cell_of(&p.x[i]);
         neighbours.clear();
@@ -276,6 +282,7 @@ pub fn find_pairs(
         }
         neighbours.sort_unstable();
         neighbours.dedup();
+        mine.clear();
         for &c in &neighbours {
             for &j in &members[start[c]..start[c + 1]] {
                 let j = j as usize;
@@ -285,12 +292,64 @@ pub fn find_pairs(
                 let d = domain.minimum_image(p.x[i] - p.x[j]);
                 let reach = (p.radius[i] + p.radius[j]) * range + settings.skin;
                 if d.norm_squared() <= reach * reach {
-                    pairs.push((i, j));
+                    let seen = p.x[i] - d;
+                    let image = seen != p.x[j];
+                    mine.push((order.bin(&seen), image, j));
                 }
             }
         }
+        mine.sort_unstable();
+        pairs.extend(mine.iter().map(|&(_, _, j)| (i, j)));
     }
     pairs
+}
+
+/// LIGGGHTS's neighbour bins (neighbor.cpp `setup_bins`, `coord2bin`): `n_d = floor(L_d /
+/// (cutoff/2))` bins (at least 1) per box dimension, each `L_d / n_d` long, continued
+/// beyond the box. LIGGGHTS lists the partners of a particle bin by bin in increasing
+/// `(z, y, x)` order, in increasing index within a bin, periodic images after the particles
+/// themselves; wetdem lists them in the same order, so that the forces on a particle are
+/// summed in LIGGGHTS's order.
+struct PartnerOrder {
+    lo: Vec3,
+    hi: Vec3,
+    inv: Vec3,
+    n: [i64; 3],
+}
+
+impl PartnerOrder {
+    fn new(domain: &Domain, cutoff: f64) -> Self {
+        let binsize_inv = 1.0 / (0.5 * cutoff);
+        let mut n = [1i64; 3];
+        let mut inv = Vec3::zeros();
+        for d in 0..3 {
+            let length = domain.hi[d] - domain.lo[d];
+            n[d] = ((length * binsize_inv) as i64).max(1);
+            inv[d] = 1.0 / (length / n[d] as f64);
+        }
+        PartnerOrder {
+            lo: domain.lo,
+            hi: domain.hi,
+            inv,
+            n,
+        }
+    }
+
+    /// The bin of a position as `[z, y, x]` (compared lexicographically).
+    fn bin(&self, x: &Vec3) -> [i64; 3] {
+        let mut c = [0i64; 3];
+        for d in 0..3 {
+            let k = if x[d] >= self.hi[d] {
+                ((x[d] - self.hi[d]) * self.inv[d]) as i64 + self.n[d]
+            } else if x[d] >= self.lo[d] {
+                (((x[d] - self.lo[d]) * self.inv[d]) as i64).min(self.n[d] - 1)
+            } else {
+                ((x[d] - self.lo[d]) * self.inv[d]) as i64 - 1
+            };
+            c[2 - d] = k;
+        }
+        c
+    }
 }
 
 /// Whether periodic dimensions are long enough for the minimum-image search: each periodic

@@ -2,8 +2,8 @@
 //! the columns it needs. Quantities beyond the mechanical ones (temperature, liquid content,
 //! ...) live in [`Properties`] and exist only when a command asks for them.
 
+use super::id_map::{IdMap, MapStyle};
 use nalgebra::Vector3;
-use std::collections::HashMap;
 
 /// A 3-vector of f64 (positions in m, velocities in m/s, ...).
 pub type Vec3 = Vector3<f64>;
@@ -72,7 +72,8 @@ pub struct Particles {
     pub image: Vec<[i32; 3]>,
     /// Optional quantities.
     pub properties: Properties,
-    index_of_id: HashMap<i64, usize>,
+    /// ID -> index (`atom_modify map`).
+    index_of_id: IdMap,
     /// The largest ID ever given, so that new IDs never repeat a deleted one's.
     max_id: i64,
 }
@@ -135,12 +136,23 @@ impl Particles {
 
     /// Index of the particle with this ID.
     pub fn index_of(&self, id: i64) -> Option<usize> {
-        self.index_of_id.get(&id).copied()
+        self.index_of_id.get(id)
     }
 
     /// Whether an ID is taken.
     pub fn has_id(&self, id: i64) -> bool {
-        self.index_of_id.contains_key(&id)
+        self.index_of_id.get(id).is_some()
+    }
+
+    /// How IDs are looked up (`atom_modify map`).
+    pub fn map_style(&self) -> MapStyle {
+        self.index_of_id.style()
+    }
+
+    /// Switches the ID lookup to `style` (`atom_modify map array|hash`).
+    pub fn set_map_style(&mut self, style: MapStyle) {
+        self.index_of_id = IdMap::new(style);
+        self.index_of_id.rebuild(&self.id);
     }
 
     /// Sets radius and keeps the mass consistent with the density.
@@ -210,7 +222,7 @@ impl Particles {
                 .flat_map(|&i| column.values[i * w..(i + 1) * w].iter().copied())
                 .collect();
         }
-        self.index_of_id = self.id.iter().enumerate().map(|(i, &id)| (id, i)).collect();
+        self.index_of_id.rebuild(&self.id);
     }
 
     /// Gives the particles the IDs 1..N in their current order (`delete_atoms compress`).
@@ -218,7 +230,7 @@ impl Particles {
         for (k, id) in self.id.iter_mut().enumerate() {
             *id = k as i64 + 1;
         }
-        self.index_of_id = self.id.iter().enumerate().map(|(i, &id)| (id, i)).collect();
+        self.index_of_id.rebuild(&self.id);
     }
 
     /// Kinetic energy of translation of the particles in `group_bit`:

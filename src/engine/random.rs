@@ -53,6 +53,41 @@ impl ParkMiller {
         self.next_raw() as f64 / MODULUS as f64
     }
 
+    /// A generator reseeded from a particle's position, so that the numbers a particle gets
+    /// do not depend on the particle order (LIGGGHTS `RanPark::reset(seed, x)`, used by
+    /// `displace_atoms random`): Jenkins's one-at-a-time hash of the seed's 4 bytes and the
+    /// position's 24 bytes (native little-endian, each byte sign-extended as a C `char`),
+    /// masked to 27 bits (LIGGGHTS keeps `hash & 0x7ffffff`), 0 replaced by 1, then five
+    /// numbers drawn and discarded.
+    pub fn at_position(seed: i32, x: &[f64; 3]) -> Self {
+        let mut hash: u32 = 0;
+        let bytes = seed
+            .to_le_bytes()
+            .into_iter()
+            .chain(x.iter().flat_map(|c| c.to_le_bytes()));
+        for b in bytes {
+            hash = hash.wrapping_add(b as i8 as i32 as u32);
+            hash = hash.wrapping_add(hash << 10);
+            hash ^= hash >> 6;
+        }
+        hash = hash.wrapping_add(hash << 3);
+        hash ^= hash >> 11;
+        hash = hash.wrapping_add(hash << 15);
+        let state = i64::from(hash & 0x7ff_ffff).max(1);
+        let mut g = ParkMiller { state };
+        for _ in 0..5 {
+            g.next_raw();
+        }
+        g
+    }
+
+    /// A uniform number in (0, 1) as LIGGGHTS's `RanPark::uniform` rounds it: `x_k` times
+    /// the precomputed `1 / (2^31 - 1)` (not the quotient [`Self::uniform`] gives).
+    pub fn uniform_scaled(&mut self) -> f64 {
+        const SCALE: f64 = 1.0 / MODULUS as f64;
+        SCALE * self.next_raw() as f64
+    }
+
     /// A standard normal number (mean 0, variance 1) by Marsaglia's polar method: draw
     /// `v1, v2` uniform in (-1, 1) until `0 < s = v1² + v2² < 1`, return
     /// `v1 · sqrt(-2 ln s / s)`. The second normal of the pair is discarded, so the state

@@ -162,7 +162,7 @@ impl Simulation {
             let t = Instant::now();
             match self.neighbor_state.check(&self.neighbor, &self.particles) {
                 Check::Keep => {}
-                Check::Rebuild => self.reneighbor(out)?,
+                Check::Rebuild => self.reneighbor(out, false)?,
                 Check::NotFinite(i) => {
                     let p = &self.particles;
                     return Err(Diagnostic::error(format!(
@@ -221,7 +221,10 @@ impl Simulation {
     ) -> Result<(), Diagnostic> {
         self.prepare(out)?;
         let t = Instant::now();
-        self.reneighbor(out)?;
+        let cut = self.cut_neigh_max();
+        self.sort
+            .setup(self.domain.as_ref().expect("checked by run"), cut);
+        self.reneighbor(out, true)?;
         timings.neigh += t.elapsed();
         for warning in self.stability_warnings() {
             out.warn(warning);
@@ -274,6 +277,7 @@ impl Simulation {
                     units_si: si,
                     cut_neigh_max: cut,
                     skin: self.neighbor.skin,
+                    neighbor_generation: self.neighbor_state.generation,
                     pair,
                     warnings: &mut warnings,
                     messages: &mut messages,
@@ -308,8 +312,9 @@ impl Simulation {
     }
 
     /// Rebuilds the neighbour list: wraps periodic positions, removes (or reports) particles
-    /// that left the box, shrink-wraps, and installs the new pair list.
-    fn reneighbor(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+    /// that left the box, shrink-wraps, sorts the particles spatially when due (always in
+    /// `setup`, see [`super::sort`]), and installs the new pair list.
+    fn reneighbor(&mut self, out: &mut dyn RunOutput, setup: bool) -> Result<(), Diagnostic> {
         let domain = self.domain.as_mut().expect("checked by run");
         let p = &mut self.particles;
         for i in 0..p.len() {
@@ -349,6 +354,9 @@ impl Simulation {
             .any(|b| matches!(b, Boundary::Shrink | Boundary::ShrinkMin));
         if has_shrink {
             domain.shrink_wrap(&self.particles.x);
+        }
+        if let Some(order) = self.sort.order(self.step, setup, &self.particles.x) {
+            self.reorder_particles(&order);
         }
         let cut = self.cut_neigh_max();
         self.neighbor_state.cut_neigh_max = cut;
@@ -437,6 +445,7 @@ impl Simulation {
                 units_si: self.units == super::Units::Si,
                 cut_neigh_max: cut,
                 skin: self.neighbor.skin,
+                neighbor_generation: self.neighbor_state.generation,
                 pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
                 warnings: &mut warnings,
                 messages: &mut messages,
@@ -515,9 +524,16 @@ impl Simulation {
     /// list must be rebuilt afterwards.
     pub fn remove_particles(&mut self, keep: &[bool]) {
         let order: Vec<usize> = (0..keep.len()).filter(|&i| keep[i]).collect();
-        self.particles.reorder(&order);
+        self.reorder_particles(&order);
+    }
+
+    /// Rearranges the particles so that new index k holds old index `order[k]`, and every
+    /// fix's per-particle state with them ([`super::fix::Fix::reorder`]); the pair list must
+    /// be rebuilt afterwards (it matches histories by ID, so they survive).
+    pub fn reorder_particles(&mut self, order: &[usize]) {
+        self.particles.reorder(order);
         for fix in &mut self.fixes {
-            fix.reorder(&order);
+            fix.reorder(order);
         }
     }
 }

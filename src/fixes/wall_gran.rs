@@ -23,6 +23,10 @@ pub struct WallGran {
     /// Built at each run's set-up from the current material properties.
     field: Option<Box<dyn ForceField>>,
     history: WallHistory,
+    /// The particles near the wall ([`crate::contact::wall::PrimitiveWall::neighbours`]),
+    /// and the neighbour-list build they were found at (`None`: to be found).
+    near: Vec<usize>,
+    near_generation: Option<u64>,
 }
 
 /// Parses the fix.
@@ -45,6 +49,8 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
         spec,
         field: None,
         history: WallHistory::new(0, sim.particles.len()),
+        near: Vec::new(),
+        near_generation: None,
     }))
 }
 
@@ -75,11 +81,15 @@ impl Fix for WallGran {
     fn post_force(&mut self, ctx: &mut StepContext) {
         let Some(field) = &self.field else { return };
         self.spec.wall.cutneighmax = ctx.cut_neigh_max;
+        if self.near_generation != Some(ctx.neighbor_generation) {
+            self.near = self.spec.wall.neighbours(ctx.particles, self.group_bit);
+            self.near_generation = Some(ctx.neighbor_generation);
+        }
         field.compute_wall(
             ctx.particles,
             &self.spec.wall,
             &mut self.history,
-            self.group_bit,
+            &self.near,
             ctx.dt,
             !ctx.setup,
         );
@@ -87,9 +97,11 @@ impl Fix for WallGran {
 
     fn reorder(&mut self, order: &[usize]) {
         self.history.reorder(order);
+        self.near_generation = None;
     }
 
     fn grow(&mut self, n: usize) {
         self.history.resize(n);
+        self.near_generation = None;
     }
 }

@@ -1,0 +1,188 @@
+//! Spatial sorting of the particle arrays (`atom_modify sort Nfreq binsize`, manual
+//! atom_modify; docs/dev/liggghts-behaviour.md sections 8 and 14), which keeps particles that
+//! are close in space close in memory, so that the pair loop reads neighbours from cache.
+//!
+//! LIGGGHTS's order, reproduced exactly: at every run set-up and then at the first neighbour
+//! rebuild at or after every `Nfreq` steps, particles are binned into cubes of `binsize`
+//! (default half the neighbour cutoff) laid over the box, and ordered by bin index
+//! `(iz * nby + iy) * nbx + ix`, keeping the previous order within a bin. The bins are laid
+//! out once per run, at set-up, from the box and the cutoff of that moment.
+
+use super::domain::Domain;
+use super::particles::Vec3;
+
+/// `atom_modify sort Nfreq binsize`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SortSettings {
+    /// Sort every this many steps; 0 turns sorting off.
+    pub every: u64,
+    /// Bin edge (length); 0 means half the neighbour cutoff.
+    pub binsize: f64,
+}
+
+impl Default for SortSettings {
+    /// LIGGGHTS's default: `sort 1000 0.0`.
+    fn default() -> Self {
+        SortSettings {
+            every: 1000,
+            binsize: 0.0,
+        }
+    }
+}
+
+/// The sorting bins of one run.
+#[derive(Clone, Debug, PartialEq)]
+struct SortBins {
+    lo: Vec3,
+    /// Bins per length in each dimension, `n_d / L_d`.
+    inv: Vec3,
+    n: [usize; 3],
+}
+
+impl SortBins {
+    /// `n_d = floor(L_d / binsize)` (at least 1) bins per dimension over the box, each of
+    /// length `L_d / n_d`.
+    fn new(domain: &Domain, binsize: f64) -> Self {
+        let mut n = [1usize; 3];
+        let mut inv = Vec3::zeros();
+        for d in 0..3 {
+            let length = domain.hi[d] - domain.lo[d];
+            n[d] = ((length * (1.0 / binsize)) as usize).max(1);
+            inv[d] = n[d] as f64 / length;
+        }
+        SortBins {
+            lo: domain.lo,
+            inv,
+            n,
+        }
+    }
+
+    fn count(&self) -> usize {
+        self.n[0] * self.n[1] * self.n[2]
+    }
+
+    /// The bin of a position; positions outside the box go to the nearest boundary bin.
+    fn bin(&self, x: &Vec3) -> usize {
+        let mut c = [0usize; 3];
+        for d in 0..3 {
+            // Truncation toward zero, then clamping, as LIGGGHTS's integer cast and MIN/MAX.
+            let k = ((x[d] - self.lo[d]) * self.inv[d]) as i64;
+            c[d] = k.clamp(0, self.n[d] as i64 - 1) as usize;
+        }
+        (c[2] * self.n[1] + c[1]) * self.n[0] + c[0]
+    }
+
+    /// The permutation that orders `x` by bin, stably: new index k holds old index
+    /// `order[k]`.
+    fn permutation(&self, x: &[Vec3]) -> Vec<usize> {
+        let bins: Vec<usize> = x.iter().map(|x| self.bin(x)).collect();
+        let mut start = vec![0usize; self.count() + 1];
+        for &b in &bins {
+            start[b + 1] += 1;
+        }
+        for b in 0..self.count() {
+            start[b + 1] += start[b];
+        }
+        let mut order = vec![0usize; x.len()];
+        for (i, &b) in bins.iter().enumerate() {
+            order[start[b]] = i;
+            start[b] += 1;
+        }
+        order
+    }
+}
+
+/// Sorting settings and the state of the current run.
+#[derive(Clone, Debug, Default)]
+pub struct AtomSort {
+    /// The deck's settings.
+    pub settings: SortSettings,
+    bins: Option<SortBins>,
+    /// First step at which the next sort may happen.
+    next: i64,
+}
+
+impl AtomSort {
+    /// Lays out the bins for a run (at set-up): over the box, of the deck's bin size or half
+    /// the neighbour cutoff `cut_neigh_max`. With no bin size (no cutoff and no skin) or a
+    /// single bin, nothing is sorted.
+    pub fn setup(&mut self, domain: &Domain, cut_neigh_max: f64) {
+        let binsize = if self.settings.binsize > 0.0 {
+            self.settings.binsize
+        } else {
+            0.5 * cut_neigh_max
+        };
+        self.bins = (self.settings.every > 0 && binsize > 0.0)
+            .then(|| SortBins::new(domain, binsize))
+            .filter(|b| b.count() > 1);
+    }
+
+    /// At a neighbour rebuild of step `step` (`setup`: the run's set-up build): the order to
+    /// put the particles in, if a sort is due and changes it. A sort schedules the next one
+    /// at the next multiple of `Nfreq`.
+    pub fn order(&mut self, step: i64, setup: bool, x: &[Vec3]) -> Option<Vec<usize>> {
+        let every = self.settings.every as i64;
+        if every == 0 || !(setup || step >= self.next) {
+            return None;
+        }
+        self.next = (step / every) * every + every;
+        let order = self.bins.as_ref()?.permutation(x);
+        let identity = order.iter().enumerate().all(|(k, &i)| k == i);
+        (!identity).then_some(order)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::domain::Boundary;
+
+    fn domain() -> Domain {
+        Domain::new(
+            Vec3::zeros(),
+            Vec3::new(4.0, 2.0, 1.0),
+            [[Boundary::Fixed; 2]; 3],
+        )
+    }
+
+    #[test]
+    fn particles_are_ordered_by_bin_z_then_y_then_x_keeping_ties_in_order() {
+        let mut sort = AtomSort::default();
+        sort.setup(&domain(), 2.0); // bins of 1: 4 x 2 x 1
+        let x = [
+            Vec3::new(3.5, 1.5, 0.5),  // bin 7
+            Vec3::new(0.5, 0.5, 0.5),  // bin 0
+            Vec3::new(2.5, 0.5, 0.5),  // bin 2
+            Vec3::new(0.2, 0.1, 0.9),  // bin 0
+            Vec3::new(-1.0, 9.0, 0.5), // outside: clamped to bin 4
+        ];
+        assert_eq!(sort.order(0, true, &x), Some(vec![1, 3, 2, 4, 0]));
+        // next sort at step 1000: not before, also not at a rebuild
+        assert_eq!(sort.order(999, false, &x), None);
+        assert_eq!(sort.order(1003, false, &x), Some(vec![1, 3, 2, 4, 0]));
+        assert_eq!(sort.next, 2000);
+    }
+
+    #[test]
+    fn no_sort_when_off_or_with_one_bin() {
+        let mut sort = AtomSort {
+            settings: SortSettings {
+                every: 0,
+                binsize: 0.0,
+            },
+            ..AtomSort::default()
+        };
+        sort.setup(&domain(), 2.0);
+        let x = [Vec3::new(3.5, 0.5, 0.5), Vec3::new(0.5, 0.5, 0.5)];
+        assert_eq!(sort.order(0, true, &x), None);
+        sort.settings = SortSettings {
+            every: 10,
+            binsize: 100.0,
+        };
+        sort.setup(&domain(), 2.0);
+        assert_eq!(sort.order(0, true, &x), None);
+        sort.settings.binsize = 0.0;
+        sort.setup(&domain(), 2.0);
+        assert_eq!(sort.order(0, true, &x), Some(vec![1, 0]));
+    }
+}
