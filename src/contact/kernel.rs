@@ -124,19 +124,21 @@ where
             let mut scratch = C::Scratch::default();
             self.pair(particles, i, j, delta, hist, &mut scratch, step)
         };
-        let forces: Vec<Option<Forces>> = if h > 0 {
+        let forces = parts.forces;
+        if h > 0 {
             parts
                 .history
                 .par_chunks_mut(h)
                 .enumerate()
                 .map(|(k, hist)| evaluate(k, hist))
-                .collect()
+                .collect_into_vec(forces);
         } else {
             (0..owner.len())
                 .into_par_iter()
                 .map(|k| evaluate(k, &mut []))
-                .collect()
-        };
+                .collect_into_vec(forces);
+        }
+        let forces = &*forces;
         let (offsets, incidence) = (parts.incidence_offsets, parts.incidence);
         p.f.par_iter_mut()
             .zip(p.torque.par_iter_mut())
@@ -388,7 +390,15 @@ where
         // Entry k's history is the k-th chunk of h values (h = 0: none).
         let mut histories = history.chunks_exact_mut(h.max(1));
         for i in 0..offsets.len() - 1 {
-            for &j in &partners[offsets[i]..offsets[i + 1]] {
+            let row = &partners[offsets[i]..offsets[i + 1]];
+            if row.is_empty() {
+                continue;
+            }
+            // Particle i's sums stay in registers through its row: only this row adds to
+            // them (its partners j > i get theirs in place), so the additions and their
+            // order are the same as adding into the arrays.
+            let (mut fi, mut ti) = (p.f[i], p.torque[i]);
+            for &j in row {
                 let hist: &mut [f64] = if h == 0 {
                     &mut []
                 } else {
@@ -396,12 +406,14 @@ where
                 };
                 let delta = pair_delta(domain, &p.x[i], &p.x[j]);
                 if let Some(acc) = self.pair(p, i, j, delta, hist, &mut scratch, step) {
-                    p.f[i] += acc.fi;
-                    p.torque[i] += acc.ti;
+                    fi += acc.fi;
+                    ti += acc.ti;
                     p.f[j] += acc.fj;
                     p.torque[j] += acc.tj;
                 }
             }
+            p.f[i] = fi;
+            p.torque[i] = ti;
         }
         self.cohesion.end(scratch, p);
     }

@@ -30,6 +30,7 @@ use std::collections::HashMap;
 use std::ops::Range;
 
 use super::kernel::pair_delta;
+use super::record::Forces;
 use super::HistorySlot;
 use crate::engine::domain::Domain;
 use crate::engine::particles::Particles;
@@ -53,6 +54,9 @@ pub struct PairList {
     /// identical to the serial one.
     incidence_offsets: Vec<usize>,
     incidence: Vec<usize>,
+    /// The parallel force loop's per-entry results, kept between steps so that the buffer
+    /// (about 100 bytes per entry) is not allocated and page-faulted in at every step.
+    forces: Vec<Option<Forces>>,
 }
 
 impl PairList {
@@ -70,6 +74,7 @@ impl PairList {
             owner: Vec::new(),
             incidence_offsets: vec![0],
             incidence: Vec::new(),
+            forces: Vec::new(),
         }
     }
 
@@ -266,6 +271,7 @@ impl PairList {
             history_len: self.history_len,
             incidence_offsets: &self.incidence_offsets,
             incidence: &self.incidence,
+            forces: &mut self.forces,
         }
     }
 }
@@ -284,6 +290,8 @@ pub(crate) struct ParallelParts<'a> {
     pub incidence_offsets: &'a [usize],
     /// Incidence lists: `2k` (owner of entry k) or `2k + 1` (partner).
     pub incidence: &'a [usize],
+    /// The reusable buffer of per-entry results.
+    pub forces: &'a mut Vec<Option<Forces>>,
 }
 
 #[cfg(test)]

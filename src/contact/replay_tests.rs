@@ -184,7 +184,7 @@ impl Sim {
                     }
                 }
                 PostForce::Wall(ff, wall, history) => {
-                    let near = wall.neighbours(&self.p, 1);
+                    let near = wall.neighbours(&self.p, 1, self.skin);
                     ff.compute_wall(&mut self.p, wall, history, &near, self.dt, update)
                 }
             }

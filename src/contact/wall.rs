@@ -182,19 +182,16 @@ impl PrimitiveWall {
         }
     }
 
-    /// The wall's neighbour list: the particles in `group_bit` with `gap <= cutneighmax`
-    /// (increasing indices). LIGGGHTS keeps such a list per primitive wall, rebuilt at every
-    /// neighbour rebuild (doc 8). Until the next rebuild no particle moves more than half
-    /// the skin, so a particle left out can neither touch the wall nor come near enough to
-    /// have its wall history reset (it has none to reset: leaving contact it passed through
-    /// `0 < gap <= cutneighmax` while listed), and the forces are bitwise those of a pass
-    /// over all particles.
-    pub fn neighbours(&self, p: &Particles, group_bit: u32) -> Vec<usize> {
+    /// The wall's neighbour list: the particles in `group_bit` whose surface is at most
+    /// `skin` (length) from the wall, `gap <= skin` (increasing indices), as LIGGGHTS 3.8
+    /// builds it for planes at every neighbour rebuild (`|x_a - pos| <= R + skin`, doc 14).
+    /// Until the next rebuild no particle moves more than half the skin, so a particle left
+    /// out cannot touch the wall; nor has it a wall history to reset (a particle leaving
+    /// contact is listed at its first step with `gap > 0`, where the history is zeroed). The
+    /// forces and histories are therefore bitwise those of a pass over all particles.
+    pub fn neighbours(&self, p: &Particles, group_bit: u32, skin: f64) -> Vec<usize> {
         (0..p.len())
-            .filter(|&i| {
-                p.mask[i] & group_bit != 0
-                    && self.resolve(&p.x[i], p.radius[i]).0 <= self.cutneighmax
-            })
+            .filter(|&i| p.mask[i] & group_bit != 0 && self.resolve(&p.x[i], p.radius[i]).0 <= skin)
             .collect()
     }
 

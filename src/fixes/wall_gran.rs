@@ -82,7 +82,10 @@ impl Fix for WallGran {
         let Some(field) = &self.field else { return };
         self.spec.wall.cutneighmax = ctx.cut_neigh_max;
         if self.near_generation != Some(ctx.neighbor_generation) {
-            self.near = self.spec.wall.neighbours(ctx.particles, self.group_bit);
+            self.near = self
+                .spec
+                .wall
+                .neighbours(ctx.particles, self.group_bit, ctx.skin);
             self.near_generation = Some(ctx.neighbor_generation);
         }
         field.compute_wall(
