@@ -1,13 +1,13 @@
-//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI | random DX DY DZ SEED
-//! [units box|lattice]` (displace_atoms.html): moves the group's particles.
+//! `displace_atoms GROUP move DX DY DZ | ramp DDIM DLO DHI DIM CLO CHI | random DX DY DZ SEED [units box|lattice]`
+//! (displace_atoms.html): moves the group's particles.
 //!
 //! * `move`: `x += (DX, DY, DZ)`.
 //! * `ramp`: `x[DDIM] += DLO + f (DHI - DLO)` with `f = (x[DIM] - CLO) / (CHI - CLO)` clamped
 //!   to 0..1, so particles below CLO move by DLO, above CHI by DHI.
-//! * `random`: `x_d += D_d (2 u - 1)` with `u` uniform in (0, 1), three draws per particle in
-//!   particle order from a Park–Miller stream seeded with SEED (a positive integer), so each
-//!   coordinate moves by at most its `D_d`. LAMMPS reseeds its generator per atom from SEED
-//!   and the position; the stream here differs, the distribution is the same.
+//! * `random DX DY DZ SEED`: `x_d += D_d · 2 (u - 0.5)` with three uniform numbers `u` of a
+//!   generator reseeded from the particle's position ([`ParkMiller::at_position`]), as
+//!   LIGGGHTS does it, so the positions agree with LIGGGHTS's to the bit. SEED must be a
+//!   prime above 10000, as LIGGGHTS requires.
 //!
 //! Distances are in lattice spacings by default (`units lattice`, as in LIGGGHTS), in length
 //! units with `units box`. Afterwards periodic positions are wrapped into the box (counting
@@ -18,7 +18,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::domain::Boundary;
 use crate::engine::particles::Vec3;
-use crate::engine::random::ParkMiller;
+use crate::engine::random::{is_valid_seed, ParkMiller};
 use crate::session::Session;
 
 /// `displace_atoms GROUP STYLE ARGS [units box|lattice]`.
@@ -72,13 +72,17 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
             a.f64(4, "dz")? * scale.z,
         );
         let seed = a.i64(5, "seed")?;
-        if seed <= 0 {
-            return Err(a.words[5].error(format!("seed must be a positive integer, found {seed}")));
+        if !is_valid_seed(seed) || seed > i64::from(i32::MAX) {
+            return Err(a.words[5]
+                .error(format!(
+                    "the seed must be a prime number above 10000, found {seed}"
+                ))
+                .hint("LIGGGHTS suggests 15485863, 15485867, 32452843, 32452867, 49979687"));
         }
-        let mut random = ParkMiller::new(seed);
         for &k in &members {
+            let mut g = ParkMiller::at_position(seed as i32, &[p.x[k].x, p.x[k].y, p.x[k].z]);
             for dim in 0..3 {
-                p.x[k][dim] += d[dim] * (2.0 * random.uniform() - 1.0);
+                p.x[k][dim] += d[dim] * 2.0 * (g.uniform_scaled() - 0.5);
             }
         }
     } else {

@@ -1,6 +1,7 @@
 //! Top-level commands: one function per command, registered by name in [`registry`].
 
 pub mod accepted;
+pub mod atom_modify;
 pub mod atoms;
 pub mod data_file;
 pub mod delete_atoms;
@@ -42,7 +43,7 @@ pub fn registry() -> Registry<CommandFn> {
         .add("dimension", "dimension 3", settings::dimension)
         .add("timestep", "timestep DT", settings::timestep)
         .add("reset_timestep", "reset_timestep N", settings::reset_timestep)
-        .add("atom_modify", "atom_modify map array|hash [sort N BINSIZE]", accepted::atom_modify)
+        .add("atom_modify", "atom_modify [map array|hash] [sort NFREQ BINSIZE] [first all]", atom_modify::atom_modify)
         .add("newton", "newton on|off [on|off]", accepted::newton)
         .add("communicate", "communicate single|multi [vel yes|no] [cutoff X]", accepted::communicate)
         .add("processors", "processors Px|* Py|* Pz|*", accepted::processors)

@@ -127,19 +127,21 @@ where
             let mut scratch = C::Scratch::default();
             self.pair(particles, i, j, delta, hist, &mut scratch, step)
         };
-        let forces: Vec<Option<Forces>> = if h > 0 {
+        let forces = parts.forces;
+        if h > 0 {
             parts
                 .history
                 .par_chunks_mut(h)
                 .enumerate()
                 .map(|(k, hist)| evaluate(k, hist))
-                .collect()
+                .collect_into_vec(forces);
         } else {
             (0..owner.len())
                 .into_par_iter()
                 .map(|k| evaluate(k, &mut []))
-                .collect()
-        };
+                .collect_into_vec(forces);
+        }
+        let forces = &*forces;
         let (offsets, incidence) = (parts.incidence_offsets, parts.incidence);
         p.f.par_iter_mut()
             .zip(p.torque.par_iter_mut())
@@ -342,11 +344,15 @@ where
             .iter()
             .position(|&k| k == 0 || k as usize > self.ntypes)
         {
-            panic!(
-                "particle {} has atom type {} but the contact model was built for {} types",
-                p.id[i], p.kind[i], self.ntypes
-            );
+            self.check_types_failed(p, i);
         }
+    }
+
+    fn check_types_failed(&self, p: &Particles, i: usize) -> ! {
+        panic!(
+            "particle {} has atom type {} but the contact model was built for {} types",
+            p.id[i], p.kind[i], self.ntypes
+        );
     }
 }
 
@@ -405,18 +411,33 @@ where
         }
         let mut scratch = self.cohesion.begin(p);
         let (offsets, partners, history, h) = pairs.parts_mut();
+        // Entry k's history is the k-th chunk of h values (h = 0: none).
+        let mut histories = history.chunks_exact_mut(h.max(1));
         for i in 0..offsets.len() - 1 {
-            for k in offsets[i]..offsets[i + 1] {
-                let j = partners[k];
-                let hist = &mut history[k * h..(k + 1) * h];
+            let row = &partners[offsets[i]..offsets[i + 1]];
+            if row.is_empty() {
+                continue;
+            }
+            // Particle i's sums stay in registers through its row: only this row adds to
+            // them (its partners j > i get theirs in place), so the additions and their
+            // order are the same as adding into the arrays.
+            let (mut fi, mut ti) = (p.f[i], p.torque[i]);
+            for &j in row {
+                let hist: &mut [f64] = if h == 0 {
+                    &mut []
+                } else {
+                    histories.next().expect("one history per entry")
+                };
                 let delta = pair_delta(domain, &p.x[i], &p.x[j]);
                 if let Some(acc) = self.pair(p, i, j, delta, hist, &mut scratch, step) {
-                    p.f[i] += acc.fi;
-                    p.torque[i] += acc.ti;
+                    fi += acc.fi;
+                    ti += acc.ti;
                     p.f[j] += acc.fj;
                     p.torque[j] += acc.tj;
                 }
             }
+            p.f[i] = fi;
+            p.torque[i] = ti;
         }
         self.cohesion.end(scratch, p);
     }
@@ -460,7 +481,7 @@ where
         p: &mut Particles,
         wall: &PrimitiveWall,
         history: &mut WallHistory,
-        group_bit: u32,
+        near: &[usize],
         dt: f64,
         update_history: bool,
     ) {
@@ -482,17 +503,19 @@ where
             wall.wall_type,
             self.ntypes
         );
-        self.check_types(p);
+        if let Some(&i) = near
+            .iter()
+            .find(|&&i| p.kind[i] == 0 || p.kind[i] as usize > self.ntypes)
+        {
+            self.check_types_failed(p, i);
+        }
         let step = Step {
             dt,
             update: update_history,
         };
         let range_gap = self.range_factor - 1.0;
         let mut scratch = self.cohesion.begin(p);
-        for i in 0..p.len() {
-            if p.mask[i] & group_bit == 0 {
-                continue;
-            }
+        for &i in near {
             let radi = p.radius[i];
             let (gap, to_wall) = wall.resolve(&p.x[i], radi);
             if gap > wall.cutneighmax {

@@ -6,7 +6,7 @@
 use super::spec::ModelSpec;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
-use crate::engine::particles::Vec3;
+use crate::engine::particles::{Particles, Vec3};
 
 /// The geometry of a primitive wall. Axes are 0 = x, 1 = y, 2 = z.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -180,6 +180,19 @@ impl PrimitiveWall {
                 }
             }
         }
+    }
+
+    /// The wall's neighbour list: the particles in `group_bit` whose surface is at most
+    /// `skin` (length) from the wall, `gap <= skin` (increasing indices), as LIGGGHTS 3.8
+    /// builds it for planes at every neighbour rebuild (`|x_a - pos| <= R + skin`, doc 14).
+    /// Until the next rebuild no particle moves more than half the skin, so a particle left
+    /// out cannot touch the wall; nor has it a wall history to reset (a particle leaving
+    /// contact is listed at its first step with `gap > 0`, where the history is zeroed). The
+    /// forces and histories are therefore bitwise those of a pass over all particles.
+    pub fn neighbours(&self, p: &Particles, group_bit: u32, skin: f64) -> Vec<usize> {
+        (0..p.len())
+            .filter(|&i| p.mask[i] & group_bit != 0 && self.resolve(&p.x[i], p.radius[i]).0 <= skin)
+            .collect()
     }
 
     /// Classifies a particle for the wall force pass (doc 1.4): `Far` if

@@ -28,6 +28,10 @@ pub struct WallGran {
     history: WallHistory,
     /// Heat exchange with the particles, with `temperature T >= 0`.
     heat: Option<WallHeat>,
+    /// The particles near the wall ([`crate::contact::wall::PrimitiveWall::neighbours`]),
+    /// and the neighbour-list build they were found at (`None`: to be found).
+    near: Vec<usize>,
+    near_generation: Option<u64>,
 }
 
 /// Parses the fix.
@@ -50,6 +54,8 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
         field: None,
         history: WallHistory::new(0, sim.particles.len()),
         heat,
+        near: Vec::new(),
+        near_generation: None,
     }))
 }
 
@@ -97,11 +103,18 @@ impl Fix for WallGran {
     fn post_force(&mut self, ctx: &mut StepContext) {
         let Some(field) = &self.field else { return };
         self.spec.wall.cutneighmax = ctx.cut_neigh_max;
+        if self.near_generation != Some(ctx.neighbor_generation) {
+            self.near = self
+                .spec
+                .wall
+                .neighbours(ctx.particles, self.group_bit, ctx.skin);
+            self.near_generation = Some(ctx.neighbor_generation);
+        }
         field.compute_wall(
             ctx.particles,
             &self.spec.wall,
             &mut self.history,
-            self.group_bit,
+            &self.near,
             ctx.dt,
             !ctx.setup,
         );
@@ -112,9 +125,11 @@ impl Fix for WallGran {
 
     fn reorder(&mut self, order: &[usize]) {
         self.history.reorder(order);
+        self.near_generation = None;
     }
 
     fn grow(&mut self, n: usize) {
         self.history.resize(n);
+        self.near_generation = None;
     }
 }
