@@ -12,6 +12,7 @@ pub mod computes;
 pub mod contact;
 pub mod deck;
 pub mod engine;
+pub mod evaporation;
 pub mod fixes;
 pub mod output;
 pub mod regions;

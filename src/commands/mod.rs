@@ -6,7 +6,9 @@ pub mod data_file;
 pub mod delete_atoms;
 pub mod displace_atoms;
 pub mod dump;
+pub mod global_scalar;
 pub mod group;
+pub mod liquid_species;
 pub mod modify;
 pub mod neighbor;
 pub mod output;
@@ -61,6 +63,8 @@ pub fn registry() -> Registry<CommandFn> {
         .add("group", "group ID region R | type T... | id I... | subtract G1 G2... | union G... | intersect G... | delete | clear", group::group)
         .add("fix", "fix ID GROUP STYLE ARGS...", modify::fix)
         .add("unfix", "unfix ID", modify::unfix)
+        .add("global_scalar", global_scalar::USAGE, global_scalar::global_scalar)
+        .add("liquid_species", liquid_species::USAGE, liquid_species::liquid_species)
         .add("compute", "compute ID GROUP STYLE ARGS...", modify::compute)
         .add("uncompute", "uncompute ID", modify::uncompute)
         .add("neighbor", "neighbor SKIN bin", neighbor::neighbor)

@@ -40,16 +40,7 @@ pub fn fix(s: &mut Session, a: Args) -> DeckResult<()> {
         group: group.text.clone(),
         group_bit,
     };
-    let existing = s.sim.fixes.iter().position(|f| f.id() == id.text);
-    if let Some(k) = existing {
-        let old = s.sim.fixes[k].style();
-        if old != entry.name {
-            return Err(id.error(format!(
-                "fix ID '{}' is already used by a fix of style {old}; it cannot become {}",
-                id.text, entry.name
-            )));
-        }
-    }
+    let existing = existing_fix(s, id, entry.name)?;
     let made =
         (entry.make)(&mut s.sim, &header, a.rest(3)).map_err(|d| d.or_expected(entry.usage))?;
     match existing {
@@ -57,6 +48,22 @@ pub fn fix(s: &mut Session, a: Args) -> DeckResult<()> {
         None => s.sim.fixes.push(made),
     }
     Ok(())
+}
+
+/// The index of the fix with ID `id`, if there is one: it may be replaced by a fix of the
+/// same `style` only.
+pub(super) fn existing_fix(s: &Session, id: &Word, style: &str) -> DeckResult<Option<usize>> {
+    let existing = s.sim.fixes.iter().position(|f| f.id() == id.text);
+    if let Some(k) = existing {
+        let old = s.sim.fixes[k].style();
+        if old != style {
+            return Err(id.error(format!(
+                "fix ID '{}' is already used by a fix of style {old}; it cannot become {style}",
+                id.text
+            )));
+        }
+    }
+    Ok(existing)
 }
 
 /// `unfix ID`

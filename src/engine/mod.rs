@@ -85,6 +85,8 @@ pub struct Simulation {
     pub lattice: Lattice,
     /// Material and model constants (`fix property/global`).
     pub global_properties: GlobalProperties,
+    /// Liquid species (`liquid_species`), for `fix liquidtransport/evaporation`.
+    pub liquid_species: crate::evaporation::species::SpeciesTable,
     /// `neighbor` / `neigh_modify` settings.
     pub neighbor: NeighborSettings,
     /// Neighbour-list bookkeeping.
@@ -124,6 +126,7 @@ impl Default for Simulation {
             regions: IndexMap::new(),
             lattice: Lattice::default(),
             global_properties: GlobalProperties::default(),
+            liquid_species: Default::default(),
             neighbor: NeighborSettings::default(),
             neighbor_state: NeighborState::default(),
             fixes: Vec::new(),

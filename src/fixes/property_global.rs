@@ -90,17 +90,23 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
             GlobalValue::Matrix { cols, values }
         }
     };
+    Ok(define(sim, &h.id, name, value))
+}
+
+/// Records property `name` = `value` in the simulation's global properties and returns the
+/// fix `fix_id` that holds it (also what `global_scalar` makes).
+pub fn define(sim: &mut Simulation, fix_id: &str, name: &str, value: GlobalValue) -> Box<dyn Fix> {
     sim.global_properties.set(
         name,
         GlobalProperty {
-            fix_id: h.id.clone(),
+            fix_id: fix_id.to_string(),
             value: value.clone(),
         },
     );
-    Ok(Box::new(PropertyGlobal {
-        id: h.id.clone(),
+    Box::new(PropertyGlobal {
+        id: fix_id.to_string(),
         value,
-    }))
+    })
 }
 
 impl Fix for PropertyGlobal {
