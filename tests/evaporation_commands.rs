@@ -31,18 +31,35 @@ print \"c=${c}\"
 
 #[test]
 fn global_scalar_errors() {
-    let run = deck("global_scalar lc surfaceLiquidContentInitial scalar 1\n", &[]);
+    let run = deck(
+        "global_scalar lc surfaceLiquidContentInitial scalar 1\n",
+        &[],
+    );
     assert_eq!(run.status, 1);
-    assert!(run.stderr.contains("in.deck:1:43: error: expected keyword (value), found 'scalar'"), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("in.deck:1:46: error: expected keyword (value), found 'scalar'"),
+        "{}",
+        run.stderr
+    );
     let run = deck("global_scalar lc surfaceLiquidContentInitial value\n", &[]);
     assert_eq!(run.status, 1);
-    assert!(run.stderr.contains("needs 4 arguments, found 3"), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("needs 4 arguments, found 3"),
+        "{}",
+        run.stderr
+    );
     let run = deck(
         "fix g all gravity 9.81 vector 0 0 -1\nglobal_scalar g x value 1\n",
         &[],
     );
     assert_eq!(run.status, 1);
-    assert!(run.stderr.contains("already used by a fix of style gravity"), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("already used by a fix of style gravity"),
+        "{}",
+        run.stderr
+    );
 }
 
 #[test]
@@ -55,12 +72,30 @@ liquid_species water molar_mass 0.01801528 density 998.2
     );
     assert_eq!(ok.status, 0, "{}", ok.stderr);
     for (line, message) in [
-        ("liquid_species oil density 900", "in.deck:1:31: error: liquid species 'oil' needs its molar mass"),
-        ("liquid_species oil densty 900", "unknown liquid_species keyword 'densty' (did you mean 'density'?)"),
-        ("liquid_species oil density -1 molar_mass 1", "density must be positive"),
-        ("liquid_species oil density 1 molar_mass 1 antoine 1 -2 3", "Antoine B must be positive"),
-        ("liquid_species oil density 1 molar_mass 1 antoine 1 2", "missing Antoine C"),
-        ("liquid_species oil density 1 density 2 molar_mass 1", "keyword density is given twice"),
+        (
+            "liquid_species oil density 900",
+            "in.deck:1:31: error: liquid species 'oil' needs its molar mass",
+        ),
+        (
+            "liquid_species oil densty 900",
+            "unknown liquid_species keyword 'densty' (did you mean 'density'?)",
+        ),
+        (
+            "liquid_species oil density -1 molar_mass 1",
+            "density must be positive",
+        ),
+        (
+            "liquid_species oil density 1 molar_mass 1 antoine 1 -2 3",
+            "Antoine B must be positive",
+        ),
+        (
+            "liquid_species oil density 1 molar_mass 1 antoine 1 2",
+            "missing Antoine C",
+        ),
+        (
+            "liquid_species oil density 1 density 2 molar_mass 1",
+            "keyword density is given twice",
+        ),
     ] {
         let run = deck(&format!("{line}\n"), &[]);
         assert_eq!(run.status, 1, "{line}");

@@ -6,8 +6,8 @@
 use super::film::VariableProperties;
 use super::saturation::SaturationLaw;
 use super::species::{self, LiquidSpecies};
-use super::step::{Evaporator, Model};
 use super::stefan_fuchs::{Fluid, RateLaw, SurfaceModel};
+use super::step::{Evaporator, Model};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::suggest::did_you_mean;
@@ -177,7 +177,13 @@ pub fn parse(sim: &Simulation, a: Args) -> DeckResult<(EvaporationConfig, Vec<Di
         Some(g) => brace_list(&a.words[g.value..g.end])?,
         None => VariableProperties::default(),
     };
-    let species = liquid(sim, a, find("liquid_species_name"), find("liquid_density"), &mut warnings)?;
+    let species = liquid(
+        sim,
+        a,
+        find("liquid_species_name"),
+        find("liquid_density"),
+        &mut warnings,
+    )?;
     let coupling_interval = match find("coupling_interval") {
         Some(g) => {
             let n = a.count(g.value, "coupling_interval")?;
@@ -227,7 +233,8 @@ pub fn parse(sim: &Simulation, a: Args) -> DeckResult<(EvaporationConfig, Vec<Di
                     ));
                 }
                 let molar_mass = number("liquid_molar_mass", species.molar_mass)?;
-                if let (Some(g), Some(_)) = (find("liquid_molar_mass"), find("liquid_species_name")) {
+                if let (Some(g), Some(_)) = (find("liquid_molar_mass"), find("liquid_species_name"))
+                {
                     if molar_mass != species.molar_mass {
                         warnings.push(a.words[g.keyword].warning(format!(
                             "liquid_molar_mass {molar_mass} replaces the molar mass {} of species '{}'",
@@ -320,7 +327,11 @@ fn brace_end(a: Args, i: usize) -> DeckResult<usize> {
 
 /// `{}`, `{mass}`, `{size}`, `{mass,size}` (also with spaces, in either order).
 fn brace_list(words: &[Word]) -> DeckResult<VariableProperties> {
-    let joined: String = words.iter().map(|w| w.text.as_str()).collect::<Vec<_>>().join(" ");
+    let joined: String = words
+        .iter()
+        .map(|w| w.text.as_str())
+        .collect::<Vec<_>>()
+        .join(" ");
     let inner = joined.trim_start_matches('{').trim_end_matches('}');
     let mut v = VariableProperties::default();
     for item in inner.split(',').map(str::trim).filter(|s| !s.is_empty()) {

@@ -89,7 +89,10 @@ mod tests {
     /// at it (inclusive) all heat evaporates; energy closes exactly in each case.
     #[test]
     fn heating_up_to_and_at_the_held_temperature() {
-        assert_eq!(hold(373.0, &THERMAL, wet(300.0, 1.0), 10.0), (wet(305.0, 1.0), 0.0));
+        assert_eq!(
+            hold(373.0, &THERMAL, wet(300.0, 1.0), 10.0),
+            (wet(305.0, 1.0), 0.0)
+        );
         // 146 to reach 373, 4 left: 0.4 evaporates.
         let (w, dm) = hold(373.0, &THERMAL, wet(300.0, 1.0), 150.0);
         assert_eq!(w.temperature, 373.0);
@@ -111,8 +114,14 @@ mod tests {
         assert_eq!((w.liquid, dm), (0.0, 1.0));
         assert!((w.temperature - (373.0 + 499_995.0)).abs() < 1e-9);
         // Dry particles just change temperature, also cooling through the held one.
-        assert_eq!(hold(373.0, &THERMAL, wet(380.0, 0.0), -20.0), (wet(370.0, 0.0), 0.0));
-        assert_eq!(hold(373.0, &THERMAL, wet(380.0, 1.0), -20.0), (wet(370.0, 1.0), 0.0));
+        assert_eq!(
+            hold(373.0, &THERMAL, wet(380.0, 0.0), -20.0),
+            (wet(370.0, 0.0), 0.0)
+        );
+        assert_eq!(
+            hold(373.0, &THERMAL, wet(380.0, 1.0), -20.0),
+            (wet(370.0, 1.0), 0.0)
+        );
     }
 
     /// With the liquid in the thermal mass (variable mass) the excess uses the wet capacity

@@ -102,20 +102,45 @@ mod tests {
     fn every_material_needs_all_three() {
         let mut p = GlobalProperties::default();
         let err = materials(&p, 2, Units::Si).unwrap_err();
-        assert!(err.contains("latentHeat") && err.contains("material 1"), "{err}");
+        assert!(
+            err.contains("latentHeat") && err.contains("material 1"),
+            "{err}"
+        );
         assert!(err.ends_with("fix ID all property/global latentHeat peratomtype 2257000 2257000"));
-        define(&mut p, "latentHeat", GlobalValue::PerType(vec![2.257e6, 2.257e6]));
+        define(
+            &mut p,
+            "latentHeat",
+            GlobalValue::PerType(vec![2.257e6, 2.257e6]),
+        );
         define(&mut p, "tempEvaporate", GlobalValue::PerType(vec![373.15]));
         let err = materials(&p, 2, Units::Si).unwrap_err();
-        assert!(err.contains("tempEvaporate") && err.contains("material 2 has none"), "{err}");
+        assert!(
+            err.contains("tempEvaporate") && err.contains("material 2 has none"),
+            "{err}"
+        );
         define(&mut p, "tempEvaporate", GlobalValue::Scalar(373.15));
         let err = materials(&p, 2, Units::Si).unwrap_err();
         assert!(err.contains("as peratomtype"), "{err}");
-        define(&mut p, "tempEvaporate", GlobalValue::PerType(vec![373.15, 350.0]));
-        define(&mut p, "liquidHeatCapacity", GlobalValue::PerType(vec![4186.0, 0.0]));
+        define(
+            &mut p,
+            "tempEvaporate",
+            GlobalValue::PerType(vec![373.15, 350.0]),
+        );
+        define(
+            &mut p,
+            "liquidHeatCapacity",
+            GlobalValue::PerType(vec![4186.0, 0.0]),
+        );
         let err = materials(&p, 2, Units::Si).unwrap_err();
-        assert!(err.contains("liquidHeatCapacity of material 2 must be positive"), "{err}");
-        define(&mut p, "liquidHeatCapacity", GlobalValue::PerType(vec![4186.0, 2400.0]));
+        assert!(
+            err.contains("liquidHeatCapacity of material 2 must be positive"),
+            "{err}"
+        );
+        define(
+            &mut p,
+            "liquidHeatCapacity",
+            GlobalValue::PerType(vec![4186.0, 2400.0]),
+        );
         let m = materials(&p, 2, Units::Si).unwrap();
         assert_eq!(m[1].temp_evaporate, 350.0);
         assert_eq!(m[1].liquid_heat_capacity, 2400.0);

@@ -34,10 +34,10 @@ pub mod saturation;
 pub mod sherwood;
 pub mod solve;
 pub mod species;
+pub mod stefan_fuchs;
 pub mod step;
 #[cfg(test)]
 mod step_tests;
-pub mod stefan_fuchs;
 
 /// `x^e` for x >= 0 with powers of zero (and of negative round-off) equal to zero
 /// (decision 3), so that Re = 0 contributes exactly nothing.

@@ -114,13 +114,18 @@ impl<D: Fn(f64) -> f64> RateProblem<'_, D> {
         } else {
             let r0 = residual(state.temperature);
             let (lo, hi) = if r0 <= 0.0 {
-                (state.temperature, (state.temperature - r0 / c).min(self.t_boil))
+                (
+                    state.temperature,
+                    (state.temperature - r0 / c).min(self.t_boil),
+                )
             } else if r0.is_finite() {
                 (state.temperature - r0 / c, state.temperature)
             } else {
                 (0.0, state.temperature)
             };
-            h * self.law.rate(increasing_root(residual, lo, hi, TOLERANCE), d, self.speed)
+            h * self
+                .law
+                .rate(increasing_root(residual, lo, hi, TOLERANCE), d, self.speed)
         };
         if wanted < state.liquid {
             let temperature = (state.temperature + (heat - latent * wanted) / c).min(self.t_boil);
@@ -143,7 +148,8 @@ impl<D: Fn(f64) -> f64> RateProblem<'_, D> {
     /// of the remaining h - tau warms the dry particle.
     fn dry_out(&self, state: Wet, h: f64, c: f64, d: f64) -> SubStep {
         let latent = self.thermal.latent_heat;
-        let temperature_at = |tau: f64| state.temperature + (self.heat_rate * tau - latent * state.liquid) / c;
+        let temperature_at =
+            |tau: f64| state.temperature + (self.heat_rate * tau - latent * state.liquid) / c;
         let shortfall = |tau: f64| {
             let t = temperature_at(tau);
             if t >= self.t_boil {

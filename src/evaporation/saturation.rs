@@ -137,11 +137,21 @@ mod tests {
             (600.0, 0.123443146e2),
         ] {
             let got = w.pressure(t) / 1e6;
-            assert!((got / p - 1.0).abs() < 5e-9, "p_sat({t}) = {got} MPa, table {p}");
+            assert!(
+                (got / p - 1.0).abs() < 5e-9,
+                "p_sat({t}) = {got} MPa, table {p}"
+            );
         }
-        for (p, t) in [(0.1, 0.372755919e3), (1.0, 0.453035632e3), (10.0, 0.584149488e3)] {
+        for (p, t) in [
+            (0.1, 0.372755919e3),
+            (1.0, 0.453035632e3),
+            (10.0, 0.584149488e3),
+        ] {
             let got = w.temperature(p * 1e6);
-            assert!((got / t - 1.0).abs() < 5e-9, "T_sat({p} MPa) = {got}, table {t}");
+            assert!(
+                (got / t - 1.0).abs() < 5e-9,
+                "T_sat({p} MPa) = {got}, table {t}"
+            );
         }
     }
 
@@ -168,7 +178,9 @@ mod tests {
     #[test]
     fn saturation_densities_of_the_specification() {
         let w = SaturationLaw::Water;
-        for (celsius, rho, half_unit) in [(0.0, 0.005, 5e-4), (30.0, 0.03, 5e-3), (60.0, 0.13, 5e-3)] {
+        for (celsius, rho, half_unit) in
+            [(0.0, 0.005, 5e-4), (30.0, 0.03, 5e-3), (60.0, 0.13, 5e-3)]
+        {
             let t = 273.15 + celsius;
             let got = vapour_density(0.01801528, w.pressure(t), t);
             assert!((got - rho).abs() <= half_unit, "{celsius} degC: {got}");

@@ -57,7 +57,13 @@ mod tests {
         let r = increasing_root(|x| x * x * x - 2.0, 0.0, 2.0, 1e-14);
         assert!((r - 2f64.cbrt()).abs() < 1e-13);
         // Infinite beyond 1 (like a rate at the boiling point): root of 1/(1-x) - 4 at 0.75.
-        let g = |x: f64| if x >= 1.0 { f64::INFINITY } else { 1.0 / (1.0 - x) - 4.0 };
+        let g = |x: f64| {
+            if x >= 1.0 {
+                f64::INFINITY
+            } else {
+                1.0 / (1.0 - x) - 4.0
+            }
+        };
         assert!((increasing_root(g, 0.0, 1.0, 1e-14) - 0.75).abs() < 1e-12);
         assert_eq!(increasing_root(|x| x + 1.0, 0.0, 1.0, 1e-12), 0.0);
         assert_eq!(increasing_root(|x| x - 5.0, 0.0, 1.0, 1e-12), 1.0);

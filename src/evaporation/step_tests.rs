@@ -4,9 +4,9 @@
 
 use super::film::{Solid, VariableProperties};
 use super::materials::Material;
-use super::step::{Evaporator, Model, Outcome, ParticleState};
 use super::stefan_fuchs::tests::gunn_in_air;
 use super::stefan_fuchs::{RateLaw, SurfaceModel};
+use super::step::{Evaporator, Model, Outcome, ParticleState};
 use crate::engine::particles::sphere_mass;
 
 /// Water on a glass-like solid (SI).
@@ -57,7 +57,10 @@ fn thermal_mass(p: &ParticleState) -> f64 {
 /// and C (T' - T) + L dm = Q to 1e-10 of the energies involved (each sub-step closes to
 /// round-off; a stiff step has up to a few hundred sub-steps).
 fn check(p: &ParticleState, o: &Outcome) {
-    assert!(o.temperature.is_finite() && o.liquid_content.is_finite(), "{o:?}");
+    assert!(
+        o.temperature.is_finite() && o.liquid_content.is_finite(),
+        "{o:?}"
+    );
     assert!(o.liquid_content >= 0.0 && o.evaporated >= 0.0, "{o:?}");
     let sensible = thermal_mass(p) * (o.temperature - p.temperature);
     let latent = WATER.latent_heat * o.evaporated;
@@ -119,7 +122,11 @@ fn simple_dry_out_time_for_constant_heat() {
     assert!((t_dry / closed - 1.0).abs() < 1e-9, "{t_dry} vs {closed}");
     let n = (closed / dt).ceil();
     let expected = 373.15 + power * (n * dt - closed) / thermal_mass(&p0);
-    assert!((p.temperature - expected).abs() < 1e-6, "{} vs {expected}", p.temperature);
+    assert!(
+        (p.temperature - expected).abs() < 1e-6,
+        "{} vs {expected}",
+        p.temperature
+    );
 }
 
 /// boil and Gunn at a fixed temperature (the heat each step is exactly L mdot dt): the
@@ -139,7 +146,10 @@ fn rate_models_dry_at_fixed_temperature() {
         let expected = p0.solid.liquid_mass(5.0, LIQUID_DENSITY) / mdot;
         let dt = expected / 100.5;
         let (t_dry, p) = dry(&e, p0, dt, 200, |_| WATER.latent_heat * mdot * dt);
-        assert!((t_dry / expected - 1.0).abs() < 1e-9, "{t_dry} vs {expected}");
+        assert!(
+            (t_dry / expected - 1.0).abs() < 1e-9,
+            "{t_dry} vs {expected}"
+        );
         // After drying the step's rest of L mdot dt warms the dry particle.
         assert!(p.temperature > 330.0);
     }
@@ -195,7 +205,10 @@ fn gunn_drying_time_converges_at_first_order() {
     for pair in errors.windows(2) {
         let order = (pair[0] / pair[1]).log2();
         println!("observed order {order:.3}");
-        assert!((0.8..1.3).contains(&order), "errors {errors:?}, order {order}");
+        assert!(
+            (0.8..1.3).contains(&order),
+            "errors {errors:?}, order {order}"
+        );
     }
     assert!(errors[3] < 1e-2, "{errors:?}");
 }
@@ -241,7 +254,11 @@ fn shrinking_droplet_follows_the_d2_law() {
         if law_d2 < 0.1 * d0 * d0 {
             break;
         }
-        assert!((d * d - law_d2).abs() < 2e-3 * d0 * d0, "step {n}: {} vs {law_d2}", d * d);
+        assert!(
+            (d * d - law_d2).abs() < 2e-3 * d0 * d0,
+            "step {n}: {} vs {law_d2}",
+            d * d
+        );
         let m = p.solid.mass + p.solid.liquid_mass(o.liquid_content, LIQUID_DENSITY);
         assert!((o.mass / m - 1.0).abs() < 1e-12);
     }
@@ -270,7 +287,10 @@ fn boiling_particle() {
 fn simple_at_the_evaporation_temperature() {
     let mut p = particle(1e-3, 10.0, 373.15);
     let o = simple().step(&WATER, &p, 1e-5);
-    assert_eq!((o.temperature, o.evaporated, o.liquid_content), (373.15, 0.0, 10.0));
+    assert_eq!(
+        (o.temperature, o.evaporated, o.liquid_content),
+        (373.15, 0.0, 10.0)
+    );
     p.heat = 1e-6;
     let o = simple().step(&WATER, &p, 1e-5);
     check(&p, &o);
@@ -306,29 +326,42 @@ fn dry_particle() {
         p.heat = -0.01;
         let o = e.step(&WATER, &p, 1e-3);
         check(&p, &o);
-        assert_eq!((o.liquid_content, o.evaporated, o.dried_at), (0.0, 0.0, None));
+        assert_eq!(
+            (o.liquid_content, o.evaporated, o.dried_at),
+            (0.0, 0.0, None)
+        );
     }
 }
 
-/// A 100 nm particle relaxes to its wet-bulb temperature far faster than a DEM step (stiff):
-/// it cools monotonically, never NaN, and dries within a few steps of 1e-6 s.
+/// A 100 nm particle relaxes to its wet-bulb temperature far faster than a DEM step (stiff).
+/// Without heat input (adiabatic) its 1 % film needs L m_l / C = 11.3 K of its own heat, so
+/// it cools monotonically by about that much, never NaN, and dries within the first step of
+/// 1e-6 s (its drying time is ~1e-8 s). With a 10 % film it would need 113 K and cool until
+/// the rate stalls: that case only must stay finite and monotone.
 #[test]
 fn hundred_nanometre_particle() {
     let e = gunn();
+    let p = particle(50e-9, 1.0, 350.0);
+    let o = e.step(&WATER, &p, 1e-6);
+    check(&p, &o);
+    assert_eq!(o.liquid_content, 0.0);
+    let cooled = p.solid.liquid_mass(1.0, LIQUID_DENSITY) * WATER.latent_heat / thermal_mass(&p);
+    assert!(
+        (350.0 - o.temperature - cooled).abs() < 1e-9 * cooled,
+        "{o:?}"
+    );
     let mut p = particle(50e-9, 10.0, 350.0);
-    let mut dried = false;
-    for _ in 0..1000 {
+    for _ in 0..100 {
         let o = e.step(&WATER, &p, 1e-6);
         check(&p, &o);
-        assert!(o.temperature <= p.temperature && o.temperature > 250.0, "{o:?}");
+        assert!(
+            o.temperature <= p.temperature && o.temperature > 200.0,
+            "{o:?}"
+        );
+        assert!(o.liquid_content <= p.liquid_content);
         p.temperature = o.temperature;
         p.liquid_content = o.liquid_content;
-        if o.liquid_content == 0.0 {
-            dried = true;
-            break;
-        }
     }
-    assert!(dried);
 }
 
 /// Below freezing (sublimation pressure) and with heat loss: finite, no condensation.
