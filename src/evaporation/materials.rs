@@ -65,7 +65,10 @@ pub fn materials(
                 values.len()
             ));
         }
-        if let Some(k) = values[..ntypes].iter().position(|v| !(*v > 0.0)) {
+        if let Some(k) = values[..ntypes]
+            .iter()
+            .position(|v| v.is_nan() || *v <= 0.0)
+        {
             return Err(format!(
                 "{name} of material {} must be positive, found {}",
                 k + 1,

@@ -84,7 +84,7 @@ impl RateLaw {
     /// Zero at t <= 0 and where X_s <= X_inf (decision 11); +infinity where X_s >= 1 (the
     /// particle boils, decision 8: callers hold the temperature below the boiling point).
     pub fn rate(&self, t: f64, d: f64, speed: f64) -> f64 {
-        if !(t > 0.0) || !(d > 0.0) {
+        if t.is_nan() || t <= 0.0 || d.is_nan() || d <= 0.0 {
             return 0.0;
         }
         let p_sat = self.saturation.pressure(t);
