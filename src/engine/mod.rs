@@ -87,6 +87,8 @@ pub struct Simulation {
     pub lattice: Lattice,
     /// Material and model constants (`fix property/global`).
     pub global_properties: GlobalProperties,
+    /// Liquid species (`liquid_species`), for `fix liquidtransport/evaporation`.
+    pub liquid_species: crate::evaporation::species::SpeciesTable,
     /// `neighbor` / `neigh_modify` settings.
     pub neighbor: NeighborSettings,
     /// Neighbour-list bookkeeping.
@@ -128,6 +130,7 @@ impl Default for Simulation {
             regions: IndexMap::new(),
             lattice: Lattice::default(),
             global_properties: GlobalProperties::default(),
+            liquid_species: Default::default(),
             neighbor: NeighborSettings::default(),
             neighbor_state: NeighborState::default(),
             sort: sort::AtomSort::default(),
