@@ -20,7 +20,7 @@
 //! space.
 
 use super::columns::{self, Column, Values};
-use super::{DumpHeader, DumpStyle, Frame};
+use super::{DumpHeader, DumpStyle, Frame, Rendered, Target};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::deck::numfmt::{format_g, Arg, Printf};
@@ -86,7 +86,7 @@ impl DumpStyle for Custom {
         })
     }
 
-    fn render(&self, frame: &Frame) -> Result<Vec<u8>, String> {
+    fn render(&mut self, frame: &Frame, _target: &Target) -> Result<Rendered, String> {
         let mut out = String::new();
         let n = frame.rows();
         let _ = write!(
@@ -128,6 +128,6 @@ impl DumpStyle for Custom {
             }
             out.push('\n');
         }
-        Ok(out.into_bytes())
+        Ok(Rendered::Bytes(out.into_bytes()))
     }
 }

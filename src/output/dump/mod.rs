@@ -21,10 +21,14 @@
 //! `dump_modify sort id`. LIGGGHTS sorts its particles spatially, so its unsorted dumps list
 //! them in another order: compare unsorted dumps by ID.
 
+pub mod arrays;
 pub mod columns;
 pub mod custom;
 pub mod custom_vtk;
+pub mod hdf5;
 pub mod reader;
+pub mod units;
+pub mod xdmf;
 
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
@@ -45,6 +49,8 @@ use std::path::Path;
 pub struct Frame<'a> {
     /// The step.
     pub step: i64,
+    /// The simulated time (time units).
+    pub time: f64,
     /// Lower corner of the current box (shrink-wrapped faces as last reset).
     pub lo: Vec3,
     /// Upper corner of the current box.
@@ -81,13 +87,30 @@ pub trait DumpStyle: Send {
     fn file_per_frame(&self) -> bool {
         false
     }
-    /// The bytes of one frame.
-    fn render(&self, frame: &Frame) -> Result<Vec<u8>, String>;
+    /// Renders one frame for the file `target` names: its bytes, or, for a style that
+    /// manages its own file (HDF5), the frame written and flushed.
+    fn render(&mut self, frame: &Frame, target: &Target) -> Result<Rendered, String>;
     /// A second file written with each frame (custom/vtk's bounding box): the text that is
     /// put before the step in place of the `*`, and the file's bytes.
     fn companion(&self, _frame: &Frame) -> Option<(&'static str, Vec<u8>)> {
         None
     }
+}
+
+/// The file a frame goes to.
+pub struct Target<'a> {
+    /// Its path (`*` and `%` replaced).
+    pub path: &'a str,
+    /// `dump_modify append yes`: add to an existing file instead of emptying it.
+    pub append: bool,
+}
+
+/// What rendering a frame produced.
+pub enum Rendered {
+    /// The frame's bytes, for the dump to write to its file.
+    Bytes(Vec<u8>),
+    /// The style wrote the frame to the target itself and flushed it.
+    Written,
 }
 
 /// What every `dump ID group STYLE N FILE` line gives a style.
@@ -102,11 +125,9 @@ pub type DumpCtor = fn(&DumpHeader, Args, &Simulation) -> DeckResult<Box<dyn Dum
 /// The table of dump styles.
 pub fn registry() -> Registry<DumpCtor> {
     let mut r: Registry<DumpCtor> = Registry::new("dump style", "dump", liggghts_names::DUMPS);
-    r.add("custom", custom::USAGE, custom::new).add(
-        "custom/vtk",
-        custom_vtk::USAGE,
-        custom_vtk::new,
-    );
+    r.add("custom", custom::USAGE, custom::new)
+        .add("custom/vtk", custom_vtk::USAGE, custom_vtk::new)
+        .add("hdf5", hdf5::USAGE, hdf5::new);
     r
 }
 
@@ -373,27 +394,38 @@ impl Dump {
             .domain
             .as_ref()
             .ok_or_else(|| self.file.error("a dump needs the box"))?;
-        let columns = self.style.columns();
+        // A copy: the style is borrowed mutably to render (a few words per frame).
+        let columns = self.style.columns().to_vec();
         let values = columns
             .iter()
             .map(|c| columns::evaluate(c, &rows, sim, vars))
             .collect::<Result<Vec<_>, _>>()?;
         let frame = Frame {
             step: sim.step,
+            time: sim.time(),
             lo: domain.lo,
             hi: domain.hi,
             boundary: [0, 1, 2].map(|d| domain.boundary_code(d)),
             positions: columns::positions(&rows, sim),
-            columns,
+            columns: &columns,
             values,
         };
-        let bytes = self.style.render(&frame).map_err(|m| self.file.error(m))?;
-        let companion = self.style.companion(&frame);
         let step = frame.step;
-        if self.file.text.contains('*') {
-            self.write_file(&self.path("", step), &bytes, self.append)?;
-        } else {
-            self.write_stream(&bytes)?;
+        let per_frame = self.file.text.contains('*');
+        let path = self.path("", if per_frame { step } else { 0 });
+        let target = Target {
+            path: &path,
+            append: self.append,
+        };
+        let rendered = self
+            .style
+            .render(&frame, &target)
+            .map_err(|m| self.file.error(format!("dump {}: {m}", self.id)))?;
+        let companion = self.style.companion(&frame);
+        match rendered {
+            Rendered::Bytes(bytes) if per_frame => self.write_file(&path, &bytes, self.append)?,
+            Rendered::Bytes(bytes) => self.write_stream(&bytes)?,
+            Rendered::Written => {}
         }
         if let Some((prefix, bytes)) = companion {
             self.write_file(&self.path(&format!("{prefix}_"), step), &bytes, false)?;
