@@ -20,7 +20,7 @@
 //! The dump's group does not select entries; the compute's group does.
 
 use super::columns::Values;
-use super::{DumpHeader, DumpStyle, Frame};
+use super::{DumpHeader, DumpStyle, Frame, Rendered, Target};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::deck::numfmt::format_g;
@@ -167,7 +167,7 @@ impl DumpStyle for Local {
         })())
     }
 
-    fn render(&self, frame: &Frame) -> Result<Vec<u8>, String> {
+    fn render(&mut self, frame: &Frame, _target: &Target) -> Result<Rendered, String> {
         let n = frame.values.first().map_or(0, Values::len);
         let mut out = super::text_header(frame, "ENTRIES", n);
         out.push_str("ITEM: ENTRIES ");
@@ -188,6 +188,6 @@ impl DumpStyle for Local {
             }
             out.push('\n');
         }
-        Ok(out.into_bytes())
+        Ok(Rendered::Bytes(out.into_bytes()))
     }
 }
