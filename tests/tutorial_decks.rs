@@ -140,11 +140,23 @@ mod beds {
 
     /// Quantities known to disagree, with the reason (docs/validation/tutorial-decks-physics.md):
     /// they are checked to still disagree, so that a fix shows up as a failure here.
-    const KNOWN: &[(&str, &str, &str)] = &[(
-        "in.packing",
-        "ke_50000",
-        "jammed growth phase: LIGGGHTS's kinetic energy keeps rising after step 31000, wetdem's decays",
-    )];
+    const KNOWN: &[(&str, &str, &str)] = &[
+        (
+            "in.packing",
+            "ke_50000",
+            "jammed growth phase: LIGGGHTS's kinetic energy keeps rising after step 31000, wetdem's decays",
+        ),
+        (
+            "in.noCohesion",
+            "height",
+            "wetdem's bed is 2-4 % lower than all three LIGGGHTS seeds (same sign on noHysteresis): suspected systematic difference",
+        ),
+        (
+            "in.noCohesion",
+            "phi",
+            "wetdem's bed is 2-4 % denser than all three LIGGGHTS seeds (same sign on noHysteresis): suspected systematic difference",
+        ),
+    ];
 
     fn compare(folder: &str, deck: &str) {
         let ours = run_wetdem(folder, deck);
