@@ -7,26 +7,11 @@
 mod common;
 mod thermo_table;
 
+use common::HERTZ_BOX;
 use thermo_table::{close, tables, Table};
 
-const HEAD: &str = "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 0.0 0.1 units box
-create_box 1 reg
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.0e-5
-create_atoms 1 single 0.0 0.0 0.02 units box
+/// Two spheres of 10 mm on the z axis, 0.2 mm apart, in common::HERTZ_BOX.
+const SPHERES: &str = "create_atoms 1 single 0.0 0.0 0.02 units box
 create_atoms 1 single 0.0 0.0 0.0302 units box
 set atom * diameter 0.01 density 2500
 fix integr all nve/sphere
@@ -43,9 +28,9 @@ thermo_modify format float %.17g
 thermo 1
 ";
 
-/// Runs HEAD + `adapt` + OUTPUT + `runs`.
+/// Runs HERTZ_BOX + SPHERES + `adapt` + OUTPUT + `runs`.
 fn tables_of(adapt: &str, runs: &str) -> Vec<Table> {
-    let run = common::deck(&format!("{HEAD}{adapt}{OUTPUT}{runs}"), &[]);
+    let run = common::deck(&format!("{HERTZ_BOX}{SPHERES}{adapt}{OUTPUT}{runs}"), &[]);
     assert_eq!(run.status, 0, "{}", run.stderr);
     tables(&run.stdout)
 }
@@ -208,24 +193,10 @@ fn n_zero_adapts_only_at_set_up() {
 fn growth_in_a_packing_triggers_neighbour_rebuilds_and_keeps_contacts() {
     // Two particles at rest 3 mm apart (gap > the 2 mm skin is not listed at set-up)
     // grow by 1 % per application until they touch: the list must follow the growth.
-    let deck = "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 0.0 0.1 units box
-create_box 1 reg
-neighbor 0.001 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.0e-5
-create_atoms 1 single 0.0 0.0 0.02 units box
+    // HERTZ_BOX with a 1 mm skin.
+    let head = HERTZ_BOX.replace("neighbor 0.002 bin", "neighbor 0.001 bin");
+    let deck = &format!(
+        "{head}create_atoms 1 single 0.0 0.0 0.02 units box
 create_atoms 1 single 0.0 0.0 0.033 units box
 set atom * diameter 0.01 density 2500
 fix integr all nve/sphere
@@ -238,7 +209,8 @@ thermo_style custom step v_r1 v_v1
 thermo_modify format float %.17g
 thermo 300
 run 300
-";
+"
+    );
     let run = common::deck(deck, &[]);
     assert_eq!(run.status, 0, "{}", run.stderr);
     let t = &tables(&run.stdout)[0];
@@ -253,7 +225,7 @@ run 300
 #[test]
 fn adapt_errors() {
     let run = common::deck(
-        &format!("{HEAD}fix grow all adapt 1 atom diameter v_nope\nrun 1\n"),
+        &format!("{HERTZ_BOX}{SPHERES}fix grow all adapt 1 atom diameter v_nope\nrun 1\n"),
         &[],
     );
     assert_ne!(run.status, 0);
@@ -264,7 +236,7 @@ fn adapt_errors() {
         run.stderr
     );
     let run = common::deck(
-        &format!("{HEAD}variable d equal -1\nfix grow all adapt 1 atom diameter v_d\nrun 1\n"),
+        &format!("{HERTZ_BOX}{SPHERES}variable d equal -1\nfix grow all adapt 1 atom diameter v_d\nrun 1\n"),
         &[],
     );
     assert!(
@@ -274,7 +246,7 @@ fn adapt_errors() {
         run.stderr
     );
     let run = common::deck(
-        &format!("{HEAD}fix grow all adapt 1 pair soft a * * v_d\n"),
+        &format!("{HERTZ_BOX}{SPHERES}fix grow all adapt 1 pair soft a * * v_d\n"),
         &[],
     );
     assert!(
