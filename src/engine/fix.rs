@@ -205,6 +205,21 @@ pub trait Fix: Send {
         None
     }
 
+    /// A named global value of the fix (thermo's `ID.NAME`, e.g. the evaporation fix's
+    /// `total_deleted_solid_2`), if it has one by that name.
+    fn named_value(&self, _particles: &Particles, _name: &str) -> Option<f64> {
+        None
+    }
+
+    /// The particles (indices) the fix wants deleted, asked after every `pre_exchange`
+    /// stage: the run loop removes them (keeping every fix aligned through
+    /// [`Fix::reorder`]) and rebuilds the neighbour list. A fix that marks particles at
+    /// the end of step n thus sees them gone from step n + 1 on, as LIGGGHTS's deleting
+    /// fixes do in pre_exchange.
+    fn deletions(&mut self) -> Vec<usize> {
+        Vec::new()
+    }
+
     /// Keeps per-particle state aligned when particles are reordered or deleted: new index k
     /// holds old index `order[k]`.
     fn reorder(&mut self, _order: &[usize]) {}

@@ -43,6 +43,22 @@ impl Properties {
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.columns.keys().map(String::as_str)
     }
+
+    /// Moves the values of column `name` out (empty if it does not exist), so that they can
+    /// be written while other columns are read; put them back with [`Properties::put`].
+    pub fn take(&mut self, name: &str) -> Vec<f64> {
+        self.columns
+            .get_mut(name)
+            .map_or_else(Vec::new, |c| std::mem::take(&mut c.values))
+    }
+
+    /// Puts back values moved out with [`Properties::take`] (ignored if the column does
+    /// not exist).
+    pub fn put(&mut self, name: &str, values: Vec<f64>) {
+        if let Some(c) = self.columns.get_mut(name) {
+            c.values = values;
+        }
+    }
 }
 
 /// All particles of the simulation.

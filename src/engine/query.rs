@@ -251,14 +251,26 @@ impl Simulation {
         })
     }
 
-    /// `f_ID` (index None) or `f_ID[i]`.
-    pub fn fix_value(&self, id: &str, index: Option<usize>) -> Result<f64, String> {
+    fn find_fix(&self, id: &str) -> Result<&dyn super::fix::Fix, String> {
         let fix = self.fixes.iter().find(|f| f.id() == id).ok_or_else(|| {
             format!(
                 "fix ID '{id}' does not exist{}",
                 crate::deck::suggest::did_you_mean(id, self.fixes.iter().map(|f| f.id()))
             )
         })?;
+        Ok(fix.as_ref())
+    }
+
+    /// `ID.NAME`: the named value `NAME` of fix `ID` ([`super::fix::Fix::named_value`]).
+    pub fn fix_named_value(&self, id: &str, name: &str) -> Result<f64, String> {
+        let fix = self.find_fix(id)?;
+        fix.named_value(&self.particles, name)
+            .ok_or_else(|| format!("fix {id} ({}) has no value named '{name}'", fix.style()))
+    }
+
+    /// `f_ID` (index None) or `f_ID[i]`.
+    pub fn fix_value(&self, id: &str, index: Option<usize>) -> Result<f64, String> {
+        let fix = self.find_fix(id)?;
         let value = match index {
             None => fix.scalar(&self.particles),
             Some(i) => fix.vector(&self.particles, i),

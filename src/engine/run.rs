@@ -3,7 +3,8 @@
 //! 1. step += 1, fixes' initial_integrate (half kick + drift), then post_integrate
 //!    (reflecting walls);
 //! 2. fixes' pre_exchange (insertion); particles added there are announced to the fixes
-//!    ([`Simulation::particles_added`]) and make the neighbour list stale;
+//!    ([`Simulation::particles_added`]) and make the neighbour list stale; particles fixes
+//!    ask to delete ([`super::fix::Fix::deletions`]) are removed and force a rebuild;
 //! 3. neighbour check (a stale list is always rebuilt); on rebuild: periodic wrap, lost
 //!    particles, shrink-wrap, new pair list;
 //! 4. forces cleared, fixes' pre_force (each fix's deck variables evaluated just before it,
@@ -540,6 +541,15 @@ impl Simulation {
         }
         if self.particles.len() != before {
             self.particles_added();
+        }
+        let doomed: Vec<usize> = self.fixes.iter_mut().flat_map(|f| f.deletions()).collect();
+        if !doomed.is_empty() {
+            let mut keep = vec![true; self.particles.len()];
+            for i in doomed {
+                keep[i] = false;
+            }
+            self.remove_particles(&keep);
+            self.neighbor_state.force_rebuild();
         }
         Ok(())
     }

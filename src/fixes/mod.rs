@@ -9,6 +9,7 @@ pub mod heat;
 pub mod insert_pack;
 pub mod insert_rate_region;
 pub mod insertion;
+pub mod liquidtransport_evaporation;
 pub mod nve_limit;
 pub mod nve_sphere;
 pub mod particledistribution_discrete;
@@ -61,6 +62,11 @@ pub fn registry() -> Registry<FixCtor> {
             "insert/rate/region",
             insert_rate_region::USAGE,
             insert_rate_region::new,
+        )
+        .add(
+            "liquidtransport/evaporation",
+            liquidtransport_evaporation::USAGE,
+            liquidtransport_evaporation::new,
         )
         .add("nve/limit", nve_limit::USAGE, nve_limit::new)
         .add("nve/sphere", nve_sphere::USAGE, nve_sphere::new)

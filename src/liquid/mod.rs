@@ -19,7 +19,13 @@
 pub mod transfer_fix;
 pub mod transport;
 
+use crate::deck::diagnostic::Diagnostic;
+use crate::engine::fix::StepContext;
 use crate::engine::Simulation;
+
+/// The style name of `fix liquidtransport/evaporation`: a fix of this style owns the liquid
+/// (runs the transport itself), so no implicit transport fix is created beside it.
+pub const EVAPORATION_STYLE: &str = "liquidtransport/evaporation";
 
 /// Liquid content per particle, volume % of the solid volume (see
 /// `crate::contact::cohesion::liquid_bridge` for how the bridge laws read it).
@@ -37,7 +43,11 @@ pub const TRANSFER_FIX_ID: &str = "liquidtransfer";
 /// exists yet. The columns start at `surfaceLiquidContentInitial` if it is defined now,
 /// otherwise the fix fills them at the first run's set-up.
 pub fn attach(sim: &mut Simulation) {
-    if sim.fixes.iter().any(|f| f.id() == TRANSFER_FIX_ID) {
+    if sim
+        .fixes
+        .iter()
+        .any(|f| f.id() == TRANSFER_FIX_ID || f.style() == EVAPORATION_STYLE)
+    {
         return;
     }
     let initial = sim
@@ -47,4 +57,29 @@ pub fn attach(sim: &mut Simulation) {
     transport::LiquidTransport::create_columns(&mut sim.particles, initial.unwrap_or(0.0));
     sim.fixes
         .push(Box::new(transfer_fix::LiquidTransfer::new(initial)));
+}
+
+/// At a fix's first run, when `surfaceLiquidContentInitial` was not defined at its creation:
+/// fills every particle's content (and the content new particles get) with it, warning if
+/// contents set before would be replaced. An error names the property and the line that
+/// defines it if it is still missing.
+pub fn fill_initial(ctx: &mut StepContext, needed_by: &str) -> Result<f64, String> {
+    let initial = ctx
+        .properties
+        .scalar(INITIAL_CONTENT, needed_by)
+        .map_err(|e| e.to_string())?;
+    let p = &mut *ctx.particles;
+    transport::LiquidTransport::create_columns(p, initial);
+    let column = p.properties.get_mut(LIQUID_CONTENT).expect("created above");
+    if column.values.iter().any(|&c| c != 0.0) {
+        ctx.warnings.push(Diagnostic::warning(format!(
+            "surfaceLiquidContent values set before {INITIAL_CONTENT} was defined are \
+             replaced by {INITIAL_CONTENT} = {initial}"
+        )).hint(format!(
+            "define fix ... property/global {INITIAL_CONTENT} before the pair style, or set the contents after 'run 0'"
+        )));
+    }
+    column.values.fill(initial);
+    column.defaults.fill(initial);
+    Ok(initial)
 }

@@ -6,7 +6,7 @@
 //! `f_liquidtransfer[1]` is `Σ c_i V_i` (% m³), the conserved liquid volume.
 
 use super::transport::LiquidTransport;
-use super::{INITIAL_CONTENT, LIQUID_CONTENT, TRANSFER_FIX_ID};
+use super::{fill_initial, LIQUID_CONTENT, TRANSFER_FIX_ID};
 use crate::deck::diagnostic::Diagnostic;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::particles::Particles;
@@ -42,29 +42,11 @@ impl Fix for LiquidTransfer {
     }
 
     /// At the first run: the initial content (required by the bridge models) fills every
-    /// particle if it was not known when the pair style was defined.
+    /// particle if it was not known when the pair style was defined ([`fill_initial`]).
     fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
-        if self.initial.is_some() {
-            return Ok(());
+        if self.initial.is_none() {
+            self.initial = Some(fill_initial(ctx, "the liquid bridge model")?);
         }
-        let initial = ctx
-            .properties
-            .scalar(INITIAL_CONTENT, "the liquid bridge model")
-            .map_err(|e| e.to_string())?;
-        let p = &mut *ctx.particles;
-        LiquidTransport::create_columns(p, initial);
-        let column = p.properties.get_mut(LIQUID_CONTENT).expect("created above");
-        if column.values.iter().any(|&c| c != 0.0) {
-            ctx.warnings.push(Diagnostic::warning(format!(
-                "surfaceLiquidContent values set before {INITIAL_CONTENT} was defined are \
-                 replaced by {INITIAL_CONTENT} = {initial}"
-            )).hint(format!(
-                "define fix ... property/global {INITIAL_CONTENT} before the pair style, or set the contents after 'run 0'"
-            )));
-        }
-        column.values.fill(initial);
-        column.defaults.fill(initial);
-        self.initial = Some(initial);
         Ok(())
     }
 

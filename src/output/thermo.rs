@@ -19,6 +19,8 @@ pub enum Source {
     Fix(String, Option<usize>),
     /// `v_NAME` (equal-style).
     Variable(String),
+    /// `ID.NAME`: a named value of fix ID (`evap.total_deleted_solid_2`).
+    FixNamed(String, String),
 }
 
 /// One column.
@@ -121,6 +123,9 @@ fn column(word: &str) -> Result<Column, String> {
         (Source::Fix(id, idx), id_header(rest), false)
     } else if let Some(rest) = word.strip_prefix("v_") {
         (Source::Variable(rest.to_string()), id_header(rest), false)
+    } else if let Some((id, name)) = word.split_once('.').filter(|(i, n)| !i.is_empty() && !n.is_empty()) {
+        let header = name.chars().take(14).collect();
+        (Source::FixNamed(id.to_string(), name.to_string()), header, false)
     } else {
         let (_, header, integer) =
             KEYWORDS
@@ -172,6 +177,7 @@ impl Thermo {
                     .unwrap_or_else(|| Err(format!("unknown thermo keyword '{k}'")))?,
                 Source::Compute(id, i) => Evaluator::new(vars, sim).compute_global(id, *i)?,
                 Source::Fix(id, i) => sim.fix_value(id, *i)?,
+                Source::FixNamed(id, name) => sim.fix_named_value(id, name)?,
                 Source::Variable(name) => Evaluator::new(vars, sim).variable_value(name)?,
             };
             let value = if self.norm

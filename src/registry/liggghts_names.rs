@@ -79,7 +79,6 @@ pub const FIXES: &[&str] = &[
     "fiber/spring/simple",
     "insert/stream",
     "lineforce",
-    "liquidtransport/evaporation",
     "massflow/mesh",
     "massflow/mesh/sieve",
     "mesh/surface",

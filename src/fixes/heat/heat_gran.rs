@@ -180,25 +180,6 @@ fn liggghts_default_value(t0: f64) -> f64 {
     format!("{fixed:.6e}").parse().unwrap_or(fixed)
 }
 
-/// Moves a column's values out of the particles for writing while others are read; put
-/// them back with [`restore`].
-fn take(p: &mut Particles, name: &str) -> Vec<f64> {
-    std::mem::take(
-        &mut p
-            .properties
-            .get_mut(name)
-            .expect("created by the fix")
-            .values,
-    )
-}
-
-fn restore(p: &mut Particles, name: &str, values: Vec<f64>) {
-    p.properties
-        .get_mut(name)
-        .expect("created by the fix")
-        .values = values;
-}
-
 fn values<'p>(p: &'p Particles, name: &str) -> &'p [f64] {
     &p.properties.get(name).expect("created by the fix").values
 }
@@ -208,11 +189,11 @@ impl HeatGran {
     fn conduct(&self, ctx: &mut StepContext) {
         let Some(pairs) = ctx.pairs else { return };
         let p = &mut *ctx.particles;
-        let mut flux = take(p, HEAT_FLUX);
-        let mut directional = take(p, DIRECTIONAL_HEAT_FLUX);
+        let mut flux = p.properties.take(HEAT_FLUX);
+        let mut directional = p.properties.take(DIRECTIONAL_HEAT_FLUX);
         let mut contact = self
             .store_contact_data
-            .then(|| (take(p, CONTACT_AREA), take(p, CONTACT_COUNT)));
+            .then(|| (p.properties.take(CONTACT_AREA), p.properties.take(CONTACT_COUNT)));
         if let Some((area, count)) = contact.as_mut() {
             area.fill(0.0);
             count.fill(0.0);
@@ -260,16 +241,16 @@ impl HeatGran {
                 }
             }
         }
-        restore(p, HEAT_FLUX, flux);
-        restore(p, DIRECTIONAL_HEAT_FLUX, directional);
+        p.properties.put(HEAT_FLUX, flux);
+        p.properties.put(DIRECTIONAL_HEAT_FLUX, directional);
         if let Some((mut areas, counts)) = contact {
             for (a, &n) in areas.iter_mut().zip(&counts) {
                 if n > 0.5 {
                     *a /= n;
                 }
             }
-            restore(p, CONTACT_AREA, areas);
-            restore(p, CONTACT_COUNT, counts);
+            p.properties.put(CONTACT_AREA, areas);
+            p.properties.put(CONTACT_COUNT, counts);
         }
     }
 }
@@ -350,7 +331,7 @@ impl Fix for HeatGran {
 
     fn final_integrate(&mut self, ctx: &mut StepContext) {
         let p = &mut *ctx.particles;
-        let mut temp = take(p, TEMP);
+        let mut temp = p.properties.take(TEMP);
         let flux = values(p, HEAT_FLUX);
         let source = values(p, HEAT_SOURCE);
         let mut trouble = None;
@@ -373,7 +354,7 @@ impl Fix for HeatGran {
                 self.id, self.style, p.id[i], temp[i], ctx.step, flux[i], source[i]
             )).hint("the timestep is too large for the conduction (explicit Euler needs dt << m c_p / h_c), or a heat source is not finite"));
         }
-        restore(p, TEMP, temp);
+        p.properties.put(TEMP, temp);
     }
 
     /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
