@@ -123,9 +123,16 @@ fn column(word: &str) -> Result<Column, String> {
         (Source::Fix(id, idx), id_header(rest), false)
     } else if let Some(rest) = word.strip_prefix("v_") {
         (Source::Variable(rest.to_string()), id_header(rest), false)
-    } else if let Some((id, name)) = word.split_once('.').filter(|(i, n)| !i.is_empty() && !n.is_empty()) {
+    } else if let Some((id, name)) = word
+        .split_once('.')
+        .filter(|(i, n)| !i.is_empty() && !n.is_empty())
+    {
         let header = name.chars().take(14).collect();
-        (Source::FixNamed(id.to_string(), name.to_string()), header, false)
+        (
+            Source::FixNamed(id.to_string(), name.to_string()),
+            header,
+            false,
+        )
     } else {
         let (_, header, integer) =
             KEYWORDS

@@ -191,9 +191,12 @@ impl HeatGran {
         let p = &mut *ctx.particles;
         let mut flux = p.properties.take(HEAT_FLUX);
         let mut directional = p.properties.take(DIRECTIONAL_HEAT_FLUX);
-        let mut contact = self
-            .store_contact_data
-            .then(|| (p.properties.take(CONTACT_AREA), p.properties.take(CONTACT_COUNT)));
+        let mut contact = self.store_contact_data.then(|| {
+            (
+                p.properties.take(CONTACT_AREA),
+                p.properties.take(CONTACT_COUNT),
+            )
+        });
         if let Some((area, count)) = contact.as_mut() {
             area.fill(0.0);
             count.fill(0.0);

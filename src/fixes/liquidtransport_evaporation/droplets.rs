@@ -24,7 +24,10 @@ use crate::engine::particles::Particles;
 pub const DROPLET_SOLID: &str = "dropletSolid";
 
 /// Which materials (index 0 = type 1) are droplet materials, from `dropletSolid`.
-pub fn droplet_materials(properties: &GlobalProperties, ntypes: usize) -> Result<Vec<bool>, String> {
+pub fn droplet_materials(
+    properties: &GlobalProperties,
+    ntypes: usize,
+) -> Result<Vec<bool>, String> {
     let line = format!(
         "fix ID all property/global {DROPLET_SOLID} peratomtype{}",
         " 0".repeat(ntypes)

@@ -34,8 +34,8 @@
 //! spent Σ L dm); `f_ID[6 + k]` the deleted solid volume of material k, also readable as
 //! `ID.total_deleted_solid_k` in thermo.
 
-pub mod dry_solid;
 pub mod droplets;
+pub mod dry_solid;
 pub mod ledger;
 
 use self::droplets::Films;
@@ -113,11 +113,18 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
         .iter()
         .find(|f| f.style() == EVAPORATION_STYLE && f.id() != h.id)
     {
-        return Err(a.words.first().map_or_else(
-            || Diagnostic::error("only one fix liquidtransport/evaporation may be defined"),
-            |w| w.error("only one fix liquidtransport/evaporation may be defined"),
-        )
-        .hint(format!("fix {} already owns the liquid; remove it with 'unfix {}'", other.id(), other.id())));
+        return Err(a
+            .words
+            .first()
+            .map_or_else(
+                || Diagnostic::error("only one fix liquidtransport/evaporation may be defined"),
+                |w| w.error("only one fix liquidtransport/evaporation may be defined"),
+            )
+            .hint(format!(
+                "fix {} already owns the liquid; remove it with 'unfix {}'",
+                other.id(),
+                other.id()
+            )));
     }
     let (config, warnings) = config::parse(sim, a)?;
     sim.reports
@@ -199,7 +206,11 @@ impl LiquidEvaporation {
                 .map(|i| {
                     let e = self.evaporator_of(p.kind[i] as usize - 1);
                     let s = solids.get(p, i);
-                    s.wet(s.liquid_mass(content[i], e.liquid_density), e.liquid_density, e.variable)
+                    s.wet(
+                        s.liquid_mass(content[i], e.liquid_density),
+                        e.liquid_density,
+                        e.variable,
+                    )
                 })
                 .collect();
             for (i, (m, r)) in wet.into_iter().enumerate() {
@@ -239,7 +250,12 @@ impl LiquidEvaporation {
 
     /// Evaporation of the group's particles (module doc). Returns the first particle with a
     /// non-finite temperature, if any.
-    fn evaporate(&mut self, ctx: &mut StepContext, films: &mut Films, solids: &DrySolids) -> Option<usize> {
+    fn evaporate(
+        &mut self,
+        ctx: &mut StepContext,
+        films: &mut Films,
+        solids: &DrySolids,
+    ) -> Option<usize> {
         let p = &mut *ctx.particles;
         let dt = ctx.dt;
         let mut temp = p.properties.take(TEMP);
@@ -250,7 +266,11 @@ impl LiquidEvaporation {
             }
         }
         let flux = &p.properties.get(HEAT_FLUX).expect("checked at init").values;
-        let source = &p.properties.get(HEAT_SOURCE).expect("checked at init").values;
+        let source = &p
+            .properties
+            .get(HEAT_SOURCE)
+            .expect("checked at init")
+            .values;
         let mut wet = Vec::new();
         let mut trouble = None;
         for i in 0..p.len() {
@@ -345,9 +365,11 @@ impl Fix for LiquidEvaporation {
     fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
         let p = &ctx.particles.properties;
         if p.get(TEMP).is_none() || p.get(HEAT_FLUX).is_none() || p.get(HEAT_SOURCE).is_none() {
-            return Err("needs particle temperatures and heat flows: define fix heat/gran/conduction \
+            return Err(
+                "needs particle temperatures and heat flows: define fix heat/gran/conduction \
                  (or heat/gran) before the first run"
-                .into());
+                    .into(),
+            );
         }
         let n = ctx.ntypes;
         let units = if ctx.units_si { Units::Si } else { Units::Cgs };
@@ -356,7 +378,7 @@ impl Fix for LiquidEvaporation {
             .properties
             .per_type("thermalCapacity", n, "fix liquidtransport/evaporation")
             .map_err(|e| e.to_string())?;
-        if let Some(t) = capacity[..n].iter().position(|&c| !(c > 0.0)) {
+        if let Some(t) = capacity[..n].iter().position(|&c| c.is_nan() || c <= 0.0) {
             return Err(format!(
                 "evaporation needs a positive thermalCapacity for every material, found {} for material {}",
                 capacity[t],
@@ -404,7 +426,8 @@ impl Fix for LiquidEvaporation {
         };
         let negative = self.transport(p, &mut films, ctx.dt);
         if !negative.is_empty() {
-            ctx.warnings.push(self.negative_warning(p, &negative, ctx.step));
+            ctx.warnings
+                .push(self.negative_warning(p, &negative, ctx.step));
         }
         if let Some(pairs) = ctx.pairs.filter(|_| self.droplet.iter().any(|&d| d)) {
             droplets::spray_transfer(p, pairs, ctx.domain, &self.droplet, &mut films);
@@ -432,11 +455,19 @@ impl Fix for LiquidEvaporation {
     }
 
     fn scalar(&self, particles: &Particles) -> Option<f64> {
-        Some(liquid_masses(particles, self.evaporator.liquid_density).iter().sum())
+        Some(
+            liquid_masses(particles, self.evaporator.liquid_density)
+                .iter()
+                .sum(),
+        )
     }
 
     fn vector(&self, particles: &Particles, index: usize) -> Option<f64> {
-        let on = || liquid_masses(particles, self.evaporator.liquid_density).iter().sum::<f64>();
+        let on = || {
+            liquid_masses(particles, self.evaporator.liquid_density)
+                .iter()
+                .sum::<f64>()
+        };
         let l = &self.ledger;
         let supplied = if self.started { l.supplied } else { on() };
         match index {
