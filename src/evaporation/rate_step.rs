@@ -23,7 +23,7 @@
 //! it dries and gives the rest of the sub-step's heat to the dry particle.
 
 use super::hold::{Thermal, Wet};
-use super::solve::increasing_root;
+use super::solve::{increasing_root, increasing_root_within};
 use super::stefan_fuchs::RateLaw;
 
 /// Largest temperature change of one sub-step (temperature units) before it is halved.
@@ -35,6 +35,10 @@ pub const MAX_LIQUID_FRACTION: f64 = 0.2;
 const MIN_SUBSTEP: f64 = 1e-12;
 /// Relative tolerance of the implicit solves.
 const TOLERANCE: f64 = 1e-13;
+/// Tolerance of the implicit solve's energy residual, relative to the heat received plus
+/// the latent heat of evaporation at the start temperature (the balance itself closes
+/// exactly whatever the root's accuracy: the temperature follows from the evaporated mass).
+const ENERGY_TOLERANCE: f64 = 1e-12;
 
 /// One particle over one step, as the rate models see it.
 pub struct RateProblem<'a, D: Fn(f64) -> f64> {
@@ -98,34 +102,52 @@ impl<D: Fn(f64) -> f64> RateProblem<'_, D> {
         let d = (self.diameter)(state.liquid);
         let latent = self.thermal.latent_heat;
         let heat = self.heat_rate * h;
+        // The last rate the residual evaluated, so that the root's rate is not recomputed.
+        let last = std::cell::Cell::new((f64::NAN, 0.0));
         let residual = |t: f64| {
-            let rate = if t < self.t_boil {
+            let rate = if t <= self.t_boil {
                 self.law.rate(t, d, self.speed)
             } else {
                 f64::INFINITY
             };
+            last.set((t, rate));
             c * (t - state.temperature) - heat + latent * h * rate
         };
-        // Held at t_boil (heat-limited) if even the rate there does not use all the heat.
-        let rate_at_boil = self.law.rate(self.t_boil, d, self.speed);
-        let at_boil = c * (self.t_boil - state.temperature) - heat + latent * h * rate_at_boil;
-        let wanted = if at_boil <= 0.0 {
-            ((heat - c * (self.t_boil - state.temperature)) / latent).max(0.0)
-        } else {
-            let r0 = residual(state.temperature);
-            let (lo, hi) = if r0 <= 0.0 {
-                (
-                    state.temperature,
-                    (state.temperature - r0 / c).min(self.t_boil),
-                )
-            } else if r0.is_finite() {
-                (state.temperature - r0 / c, state.temperature)
+        // Held at t_boil (heat-limited) if even the rate there does not use all the heat;
+        // that needs the rate at t_boil only when the heat could take the particle there.
+        let held_at_boil = || {
+            let rate_at_boil = self.law.rate(self.t_boil, d, self.speed);
+            c * (self.t_boil - state.temperature) - heat + latent * h * rate_at_boil <= 0.0
+        };
+        let r0 = residual(state.temperature);
+        let bracket = if r0 <= 0.0 {
+            let hi = state.temperature - r0 / c;
+            if hi >= self.t_boil && held_at_boil() {
+                None
             } else {
-                (0.0, state.temperature)
-            };
-            h * self
-                .law
-                .rate(increasing_root(residual, lo, hi, TOLERANCE), d, self.speed)
+                Some((state.temperature, hi.min(self.t_boil)))
+            }
+        } else if r0.is_finite() {
+            Some((state.temperature - r0 / c, state.temperature))
+        } else if held_at_boil() {
+            None
+        } else {
+            Some((0.0, state.temperature))
+        };
+        let wanted = match bracket {
+            None => ((heat - c * (self.t_boil - state.temperature)) / latent).max(0.0),
+            Some((lo, hi)) => {
+                // The residual is an energy; heat and L h mdot(T) are its natural scale, and
+                // it cannot resolve less than C times a few ulps of the temperature.
+                let f_tol = ENERGY_TOLERANCE * (heat.abs() + (r0 + heat).abs())
+                    + 8.0 * f64::EPSILON * c * state.temperature.abs();
+                let root = increasing_root_within(&residual, lo, hi, TOLERANCE, f_tol);
+                let rate = match last.get() {
+                    (t, rate) if t == root => rate,
+                    _ => self.law.rate(root, d, self.speed),
+                };
+                h * rate
+            }
         };
         if wanted < state.liquid {
             let temperature = (state.temperature + (heat - latent * wanted) / c).min(self.t_boil);

@@ -10,7 +10,16 @@ use super::power;
 /// Decision 2: the specification writes Sc^(2/3); the cited paper and every later use have
 /// Sc^(1/3). Decision 3: at Re = 0 the result is exactly 2.
 pub fn frossling(re: f64, sc: f64) -> f64 {
-    2.0 + 0.6 * power(re, 0.5) * power(sc, 1.0 / 3.0)
+    if re > 0.0 {
+        2.0 + 0.6 * re.sqrt() * cube_root(sc)
+    } else {
+        2.0
+    }
+}
+
+/// Sc^(1/3) for Sc >= 0 (zero for round-off below zero).
+fn cube_root(sc: f64) -> f64 {
+    sc.max(0.0).cbrt()
 }
 
 /// Gunn (1978), used by `Gunn`, with phi the fluid volume fraction (1 without CFD):
@@ -20,8 +29,12 @@ pub fn frossling(re: f64, sc: f64) -> f64 {
 /// sphere in still gas; this is the paper's form, which gives 2. Decision 3: at Re = 0 the
 /// result is exactly 7 - 10 phi + 5 phi^2.
 pub fn gunn(re: f64, sc: f64, phi: f64) -> f64 {
-    let sc3 = power(sc, 1.0 / 3.0);
-    (7.0 - 10.0 * phi + 5.0 * phi * phi) * (1.0 + 0.7 * power(re, 0.2) * sc3)
+    let still = 7.0 - 10.0 * phi + 5.0 * phi * phi;
+    if re <= 0.0 {
+        return still;
+    }
+    let sc3 = cube_root(sc);
+    still * (1.0 + 0.7 * power(re, 0.2) * sc3)
         + (1.33 - 2.4 * phi + 1.2 * phi * phi) * power(re, 0.7) * sc3
 }
 

@@ -4,7 +4,20 @@
 /// returned when the sign does not change). `f` may be +-infinite (the rate at the boiling
 /// point): the Illinois variant of regula falsi where both ends are finite, bisection where
 /// one is not. Stops when the bracket is narrower than `rel_tol` times its larger end.
-pub fn increasing_root(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, rel_tol: f64) -> f64 {
+pub fn increasing_root(f: impl Fn(f64) -> f64, lo: f64, hi: f64, rel_tol: f64) -> f64 {
+    increasing_root_within(f, lo, hi, rel_tol, 0.0)
+}
+
+/// [`increasing_root`] that also stops at the first x with |f(x)| <= `f_tol`: a secant
+/// step on a nearly linear f lands on the root long before the far end of the bracket
+/// moves, so a residual tolerance saves most of the evaluations.
+pub fn increasing_root_within(
+    f: impl Fn(f64) -> f64,
+    mut lo: f64,
+    mut hi: f64,
+    rel_tol: f64,
+    f_tol: f64,
+) -> f64 {
     let mut f_lo = f(lo);
     if f_lo >= 0.0 {
         return lo;
@@ -23,7 +36,7 @@ pub fn increasing_root(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, rel_tol
             0.5 * (lo + hi)
         };
         let fx = f(x);
-        if fx == 0.0 || fx.is_nan() {
+        if fx.abs() <= f_tol || fx.is_nan() {
             return x;
         }
         if fx < 0.0 {

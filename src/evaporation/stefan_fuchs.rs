@@ -68,11 +68,13 @@ impl RateLaw {
     /// The Sherwood number of a particle of diameter `d` (m) moving at `speed` (m/s) at
     /// temperature `t` (K).
     pub fn sherwood(&self, t: f64, d: f64, speed: f64) -> f64 {
+        self.sherwood_with(diffusion_coefficient(t, self.fluid.pressure), d, speed)
+    }
+
+    /// The Sherwood number for the diffusion coefficient `diffusion` (m^2/s).
+    fn sherwood_with(&self, diffusion: f64, d: f64, speed: f64) -> f64 {
         let re = reynolds(d, speed, self.fluid.viscosity);
-        let sc = schmidt(
-            self.fluid.viscosity,
-            diffusion_coefficient(t, self.fluid.pressure),
-        );
+        let sc = schmidt(self.fluid.viscosity, diffusion);
         match self.surface {
             SurfaceModel::Boil { .. } => frossling(re, sc),
             SurfaceModel::Gunn { void_fraction, .. } => gunn(re, sc, void_fraction),
@@ -102,7 +104,7 @@ impl RateLaw {
         let log_term = ((1.0 - self.fluid.vapour_fraction) / (1.0 - x_s)).ln();
         let diffusion = diffusion_coefficient(t, self.fluid.pressure);
         let area = std::f64::consts::PI * d * d / 4.0;
-        rho_s * area * self.sherwood(t, d, speed) * diffusion / d * log_term
+        rho_s * area * self.sherwood_with(diffusion, d, speed) * diffusion / d * log_term
     }
 }
 

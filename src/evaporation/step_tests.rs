@@ -311,7 +311,13 @@ fn step_far_longer_than_the_drying_time() {
         p.heat = power * dt;
         let o = e.step(&WATER, &p, dt);
         check(&p, &o);
-        assert_eq!((o.liquid_content, o.evaporated), (0.0, m_l));
+        // The evaporated mass is the sum of the sub-steps' (round-off of a few additions).
+        assert_eq!(o.liquid_content, 0.0);
+        assert!(
+            (o.evaporated / m_l - 1.0).abs() < 1e-15,
+            "{} vs {m_l}",
+            o.evaporated
+        );
         let expected = 330.0 + (p.heat - WATER.latent_heat * m_l) / thermal_mass(&p);
         assert!((o.temperature / expected - 1.0).abs() < 1e-12);
         assert!(o.dried_at.unwrap() < 1e-3 * dt);

@@ -70,7 +70,10 @@ impl Ledger {
 
     /// Σ of the booked liquid on the particles.
     pub fn on_particles(&self) -> f64 {
-        self.held.iter().filter(|m| !m.is_nan()).sum()
+        self.held
+            .iter()
+            .filter(|m| !m.is_nan())
+            .fold(0.0, |a, b| a + b)
     }
 
     /// on particles + evaporated + deleted - supplied: zero up to round-off.

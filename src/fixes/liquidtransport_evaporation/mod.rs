@@ -458,7 +458,7 @@ impl Fix for LiquidEvaporation {
         Some(
             liquid_masses(particles, self.evaporator.liquid_density)
                 .iter()
-                .sum(),
+                .fold(0.0, |a, b| a + b),
         )
     }
 
@@ -466,7 +466,7 @@ impl Fix for LiquidEvaporation {
         let on = || {
             liquid_masses(particles, self.evaporator.liquid_density)
                 .iter()
-                .sum::<f64>()
+                .fold(0.0, |a, b| a + b)
         };
         let l = &self.ledger;
         let supplied = if self.started { l.supplied } else { on() };
