@@ -141,7 +141,7 @@ impl<D: Fn(f64) -> f64> RateProblem<'_, D> {
                 // it cannot resolve less than C times a few ulps of the temperature.
                 let f_tol = ENERGY_TOLERANCE * (heat.abs() + (r0 + heat).abs())
                     + 8.0 * f64::EPSILON * c * state.temperature.abs();
-                let root = increasing_root_within(&residual, lo, hi, TOLERANCE, f_tol);
+                let root = increasing_root_within(residual, lo, hi, TOLERANCE, f_tol);
                 let rate = match last.get() {
                     (t, rate) if t == root => rate,
                     _ => self.law.rate(root, d, self.speed),
