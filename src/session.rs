@@ -119,6 +119,11 @@ pub struct Session {
     pub thermo: Thermo,
     /// The dumps.
     pub dumps: Dumps,
+    /// `restart N FILE...`: snapshots written during runs.
+    pub restart: crate::output::restart::Schedule,
+    /// After `read_restart`: what waits for the deck's definitions (fix states, the pair
+    /// list), until the first run with steps.
+    pub restored: Option<crate::output::restart::Restored>,
     /// Run or check.
     pub mode: Mode,
     /// Number of errors reported.
@@ -149,6 +154,8 @@ impl Session {
             sim: Simulation::default(),
             thermo: Thermo::default(),
             dumps: Dumps::default(),
+            restart: Default::default(),
+            restored: None,
             mode,
             error_count: 0,
             warning_count: 0,

@@ -14,6 +14,7 @@ pub mod modify;
 pub mod neighbor;
 pub mod output;
 pub mod pair;
+pub mod restart;
 pub mod run;
 pub mod script;
 pub mod settings;
@@ -78,6 +79,9 @@ pub fn registry() -> Registry<CommandFn> {
         .add("dump", "dump ID GROUP STYLE N FILE ARGS...  (STYLE: custom custom/vtk local)", dump::dump)
         .add("dump_modify", "dump_modify ID KEYWORD VALUE...  (KEYWORD: every first sort pad append format binary label flush buffer)", dump::dump_modify)
         .add("undump", "undump ID", dump::undump)
-        .add("run", "run N [upto] [pre yes|no] [post yes|no]", run::run);
+        .add("run", "run N [upto] [pre yes|no] [post yes|no]", run::run)
+        .add("write_restart", "write_restart FILE", restart::write_restart)
+        .add("restart", "restart 0 | N FILE | N FILE1 FILE2", restart::restart)
+        .add("read_restart", "read_restart FILE", restart::read_restart);
     r
 }

@@ -22,7 +22,11 @@ pub fn pair_style(s: &mut Session, a: Args) -> DeckResult<()> {
             (),
         )
         .add("none", "pair_style none", ());
-    match styles.lookup(style)?.name {
+    let name = styles.lookup(style)?.name;
+    if let Some(restored) = s.restored.as_mut() {
+        restored.pair_given = true;
+    }
+    match name {
         "none" => {
             a.expect_count(1, 1)?;
             s.sim.pair = None;

@@ -10,7 +10,9 @@ use crate::engine::fix::Message;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
 use crate::engine::Simulation;
 use crate::output::console::Console;
+use crate::commands::restart::write_snapshot;
 use crate::output::dump::Dumps;
+use crate::output::restart::{Restored, Schedule};
 use crate::output::thermo::Thermo;
 use crate::session::{Mode, Session};
 
@@ -22,6 +24,10 @@ struct Printer<'a> {
     dumps: &'a mut Dumps,
     vars: &'a Variables,
     sources: &'a SourceMap,
+    /// `restart N FILE...`.
+    restart: &'a mut Schedule,
+    /// Fix states still waiting after read_restart (kept in snapshots written meanwhile).
+    restored: Option<&'a Restored>,
     /// Warnings printed.
     warned: usize,
 }
@@ -35,7 +41,7 @@ impl Printer<'_> {
 
 impl RunOutput for Printer<'_> {
     fn due(&self, sim: &Simulation, last: bool) -> bool {
-        self.thermo_due(sim, last) || self.dumps.due(sim.step)
+        self.thermo_due(sim, last) || self.dumps.due(sim.step) || self.restart.due(sim.step)
     }
 
     fn write(&mut self, sim: &Simulation, first: bool, last: bool) -> Result<(), Diagnostic> {
@@ -52,7 +58,12 @@ impl RunOutput for Printer<'_> {
         if first {
             self.dumps.setup(sim, self.vars)
         } else {
-            self.dumps.write_due(sim, self.vars)
+            self.dumps.write_due(sim, self.vars)?;
+            if self.restart.due(sim.step) {
+                let path = self.restart.take_file(sim.step);
+                write_snapshot(sim, self.sources, self.restored, &path).map_err(Diagnostic::error)?;
+            }
+            Ok(())
         }
     }
 
@@ -106,14 +117,41 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
     } else {
         n
     };
+    let explicit_pre = pre && (1..a.len()).any(|k| a.words[k].text == "pre");
+    let adopted = match s.restored.as_mut() {
+        Some(r) => Some(
+            r.adopt(&mut s.sim, explicit_pre)
+                .map_err(Diagnostic::while_running)?,
+        ),
+        None => None,
+    };
+    if steps > 0 {
+        if let Some(r) = s.restored.take() {
+            for w in r.leftovers() {
+                s.warn(w);
+            }
+        }
+    }
     let mut printer = Printer {
         console: &mut s.console,
         thermo: &s.thermo,
         dumps: &mut s.dumps,
         vars: &s.vars,
         sources: &s.sources,
+        restart: &mut s.restart,
+        restored: s.restored.as_ref(),
         warned: 0,
     };
+    let mut resume = false;
+    if let Some(adopted) = adopted {
+        for m in &adopted.messages {
+            printer.message(m);
+        }
+        for w in adopted.warnings {
+            printer.warn(w);
+        }
+        resume = adopted.resume;
+    }
     if s.mode == Mode::Check {
         let checked = s
             .sim
@@ -123,7 +161,8 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
         s.warning_count += printer.warned;
         return checked;
     }
-    let result = s.sim.run(RunOptions { steps, pre }, &mut printer, &s.vars);
+    let options = RunOptions { steps, pre, resume };
+    let result = s.sim.run(options, &mut printer, &s.vars);
     s.warning_count += printer.warned;
     let summary = result.map_err(Diagnostic::while_running)?;
     if post {

@@ -357,6 +357,8 @@ pub fn clear(s: &mut Session, a: Args) -> DeckResult<()> {
     s.sim = Simulation::default();
     s.thermo = crate::output::thermo::Thermo::default();
     s.dumps = crate::output::dump::Dumps::default();
+    s.restart = Default::default();
+    s.restored = None;
     Ok(())
 }
 

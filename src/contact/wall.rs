@@ -265,6 +265,11 @@ impl WallHistory {
         }
     }
 
+    /// A history from [`Self::values`] and its width, as a restart snapshot stored it.
+    pub fn from_values(width: usize, values: Vec<f64>) -> Self {
+        WallHistory { width, values }
+    }
+
     /// Values per particle.
     pub fn width(&self) -> usize {
         self.width

@@ -75,6 +75,11 @@ impl SourceMap {
         FileId(self.files.len() as u32 - 1)
     }
 
+    /// Every text read so far, in reading order.
+    pub fn files(&self) -> &[SourceFile] {
+        &self.files
+    }
+
     /// The text behind an id.
     pub fn get(&self, id: FileId) -> &SourceFile {
         &self.files[id.0 as usize]

@@ -3,6 +3,7 @@
 //! loop calls only those, so a fix that does nothing at a stage costs nothing there.
 
 use super::domain::Domain;
+pub use super::fix_state::{FixState, StateValue};
 use super::global_properties::GlobalProperties;
 use super::particles::Particles;
 use super::Simulation;
@@ -216,5 +217,30 @@ pub trait Fix: Send {
     /// distribution reading its templates); `None` for fixes nobody reads.
     fn as_any(&self) -> Option<&dyn std::any::Any> {
         None
+    }
+
+    /// The state a restart snapshot must keep for the run to continue exactly, if the fix
+    /// has any beyond its definition (counters, random-generator states, the next step it
+    /// acts at, per-particle histories; not the per-particle property columns, which the
+    /// snapshot stores with the particles). Written as the group `/fixes/<ID>` (attribute
+    /// `style`), one dataset per key (docs/restart.md). A fix that derives everything from
+    /// its deck line and the particles returns `None`, the default.
+    ///
+    /// To add restart support to a fix: put each mutable field under a key here
+    /// (`FixState::put_integer("next_step", ..)`, `put_reals`, `put_text`; mark the state
+    /// `with_per_particle(true)` if it holds arrays indexed by particle, which stay aligned
+    /// because the snapshot keeps the particle order), and read the same keys back in
+    /// [`Fix::restore_state`].
+    fn save_state(&self) -> Option<FixState> {
+        None
+    }
+
+    /// Takes back the state [`Fix::save_state`] wrote, after `read_restart`, when the deck
+    /// defines a fix with the same ID and style again (before its first run: the restored
+    /// fix then runs `init` as every fix does). An error (a missing key, an array of the
+    /// wrong length) stops the run naming the fix. Called only for fixes whose
+    /// `save_state` gave a state.
+    fn restore_state(&mut self, _state: &FixState) -> Result<(), String> {
+        Err("this fix style keeps no restart state".into())
     }
 }

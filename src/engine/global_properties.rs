@@ -65,6 +65,11 @@ impl GlobalProperties {
         self.table.insert(name.to_string(), property);
     }
 
+    /// Every property with its name, in definition order.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, &GlobalProperty)> {
+        self.table.iter().map(|(k, v)| (k.as_str(), v))
+    }
+
     /// The property `name`, if defined.
     pub fn get(&self, name: &str) -> Option<&GlobalProperty> {
         self.table.get(name)

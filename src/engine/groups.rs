@@ -49,6 +49,18 @@ impl Groups {
         Some(bit)
     }
 
+    /// The name held by each of the 32 bits (`None`: free), for a restart snapshot.
+    pub fn slots(&self) -> &[Option<String>] {
+        &self.names
+    }
+
+    /// Restores what [`Self::slots`] gave; bit 0 stays `all`.
+    pub fn restore_slots(&mut self, slots: Vec<Option<String>>) {
+        self.names = slots;
+        self.names.resize(MAX_GROUPS, None);
+        self.names[0] = Some("all".to_string());
+    }
+
     /// Names of existing groups.
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.names.iter().flatten().map(String::as_str)

@@ -3,6 +3,7 @@
 
 pub mod domain;
 pub mod fix;
+pub mod fix_state;
 pub mod global_properties;
 pub mod groups;
 pub mod id_map;
@@ -152,9 +153,29 @@ impl Simulation {
 
     /// Changes the timestep, keeping the simulated time continuous.
     pub fn set_timestep(&mut self, dt: f64) {
+        // The same timestep again (a restarted deck's `timestep`) leaves the time origin,
+        // so that the time continues bitwise as in the uninterrupted run.
+        if dt == self.dt {
+            return;
+        }
         self.time_origin = self.time();
         self.time_origin_step = self.step;
         self.dt = dt;
+    }
+
+    /// The simulated time at the last timestep change and the step it was recorded at (the
+    /// time is `origin + (step - origin_step) dt`), for a restart snapshot.
+    pub fn time_origin(&self) -> (f64, i64) {
+        (self.time_origin, self.time_origin_step)
+    }
+
+    /// Restores the step, the timestep and the time origin of a restart snapshot, so that
+    /// the simulated time continues to the last bit.
+    pub fn restore_time(&mut self, step: i64, dt: f64, origin: f64, origin_step: i64) {
+        self.step = step;
+        self.dt = dt;
+        self.time_origin = origin;
+        self.time_origin_step = origin_step;
     }
 
     /// Sets the step counter (`reset_timestep`); simulated time restarts from the new step.

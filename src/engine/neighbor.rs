@@ -107,6 +107,19 @@ impl NeighborState {
         self.generation += 1;
     }
 
+    /// The positions and radii at the last build and whether a rebuild is forced, for a
+    /// restart snapshot.
+    pub fn held(&self) -> (&[Vec3], &[f64], bool) {
+        (&self.x_hold, &self.r_hold, self.forced)
+    }
+
+    /// Restores what [`Self::held`] gave (the public counters are set directly).
+    pub fn restore_held(&mut self, x_hold: Vec<Vec3>, r_hold: Vec<f64>, forced: bool) {
+        self.x_hold = x_hold;
+        self.r_hold = r_hold;
+        self.forced = forced;
+    }
+
     /// Makes the next check rebuild, whatever `delay`, `every` and `once` say.
     pub fn force_rebuild(&mut self) {
         self.forced = true;

@@ -200,6 +200,18 @@ impl Particles {
             })
     }
 
+    /// Installs a column as a restart snapshot stored it (replacing one of the same name).
+    pub fn restore_column(&mut self, name: &str, column: Column) {
+        self.properties.columns.insert(name.to_string(), column);
+    }
+
+    /// After the arrays were filled from a restart snapshot: rebuilds the ID lookup and sets
+    /// the largest ID ever given (so that new IDs continue as in the original run).
+    pub fn restore_ids(&mut self, max_id: i64) {
+        self.index_of_id.rebuild(&self.id);
+        self.max_id = max_id.max(self.id.iter().copied().max().unwrap_or(0));
+    }
+
     /// Removes the particles whose `keep` is false, preserving the order of the rest.
     pub fn retain(&mut self, keep: &[bool]) {
         let order: Vec<usize> = (0..self.len()).filter(|&i| keep[i]).collect();

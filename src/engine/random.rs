@@ -30,6 +30,16 @@ pub struct ParkMiller {
 }
 
 impl ParkMiller {
+    /// The generator in a state saved from [`Self::state`] (a restart snapshot); an error
+    /// for a value no generator can be in.
+    pub fn from_state(state: i64) -> Result<Self, String> {
+        if (1..MODULUS).contains(&state) {
+            Ok(ParkMiller { state })
+        } else {
+            Err(format!("{state} is not a Park-Miller generator state"))
+        }
+    }
+
     /// A generator started at `seed`, which must lie in `1 ..= MODULUS - 1` (values outside
     /// are folded into that range, so any seed gives a working generator).
     pub fn new(seed: i64) -> Self {

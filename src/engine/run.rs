@@ -73,6 +73,11 @@ pub struct RunOptions {
     pub steps: u64,
     /// `pre yes|no`: redo the set-up (forces from the current velocities, output) first.
     pub pre: bool,
+    /// The first run after `read_restart`, with the state exactly as the snapshot stored
+    /// it: the set-up keeps the stored forces, pair list, histories and neighbour state
+    /// (no neighbour build, no force pass, no fix `setup`), so that the steps continue
+    /// those of the uninterrupted run bitwise (docs/restart.md). Overrides `pre`.
+    pub resume: bool,
 }
 
 /// Wall-clock time of the parts of a run, for the summary.
@@ -144,7 +149,15 @@ impl Simulation {
         if self.domain.is_none() {
             return Err(Diagnostic::error("run needs the box").hint("create it with create_box"));
         }
-        if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
+        if options.resume && !self.neighbor_state.is_stale(&self.particles) {
+            // Restarted: the fields and fixes are initialised, the forces are those stored.
+            self.prepare(out)?;
+            let t = Instant::now();
+            out.write(self, true, false)?;
+            timings.output += t.elapsed();
+        } else if options.pre
+            || self.pair_field_missing()
+            || self.neighbor_state.is_stale(&self.particles)
         {
             self.setup(out, vars, timings)?;
         } else {

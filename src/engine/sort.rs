@@ -102,7 +102,31 @@ pub struct AtomSort {
     next: i64,
 }
 
+/// The state of [`AtomSort`] within a run, for a restart snapshot: the bins laid out at
+/// the run's set-up (lower corner, bins per length, bin counts) and the next sort step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SortState {
+    /// `(lo, inv, n)` of the bins, if any.
+    pub bins: Option<(Vec3, Vec3, [usize; 3])>,
+    /// First step at which the next sort may happen.
+    pub next: i64,
+}
+
 impl AtomSort {
+    /// The run state, for a restart snapshot.
+    pub fn state(&self) -> SortState {
+        SortState {
+            bins: self.bins.as_ref().map(|b| (b.lo, b.inv, b.n)),
+            next: self.next,
+        }
+    }
+
+    /// Restores what [`Self::state`] gave.
+    pub fn restore(&mut self, state: SortState) {
+        self.bins = state.bins.map(|(lo, inv, n)| SortBins { lo, inv, n });
+        self.next = state.next;
+    }
+
     /// Lays out the bins for a run (at set-up): over the box, of the deck's bin size or half
     /// the neighbour cutoff `cut_neigh_max`. With no bin size (no cutoff and no skin) or a
     /// single bin, nothing is sorted.

@@ -18,7 +18,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::format_f;
-use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::fix::{Fix, FixState, Stages, StepContext};
 use crate::engine::particles::Particles;
 use crate::engine::stability::time_scales;
 use crate::engine::Simulation;
@@ -166,5 +166,20 @@ impl Fix for CheckTimestepGran {
 
     fn vector(&self, _particles: &Particles, index: usize) -> Option<f64> {
         (1..=3).contains(&index).then(|| self.ratios[index - 1])
+    }
+
+    /// The ratios of the last check, which `f_ID[1..3]` report until the next one.
+    fn save_state(&self) -> Option<FixState> {
+        let mut s = FixState::new();
+        s.put_reals("ratios", self.ratios.to_vec());
+        Some(s)
+    }
+
+    fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
+        self.ratios = s
+            .reals("ratios")?
+            .try_into()
+            .map_err(|_| "'ratios' must hold 3 values".to_string())?;
+        Ok(())
     }
 }

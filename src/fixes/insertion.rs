@@ -44,7 +44,7 @@ use crate::deck::numfmt::format_e;
 use crate::deck::suggest::did_you_mean;
 use crate::deck::words::Word;
 use crate::engine::domain::{Boundary, Domain};
-use crate::engine::fix::{Fix, Message, Stages, StepContext};
+use crate::engine::fix::{Fix, FixState, Message, Stages, StepContext};
 use crate::engine::particles::{NewParticle, Particles, Vec3};
 use crate::engine::random::{is_valid_seed, ParkMiller};
 use crate::engine::Simulation;
@@ -871,6 +871,33 @@ impl<T: Target> Fix for Insertion<T> {
             2 => Some(self.ins.inserted_mass),
             _ => None,
         }
+    }
+
+    /// The generators (positions and rounding; the distribution copy's template draws),
+    /// the next insertion step (-1: none due), the counters and the measured region volume
+    /// (-1: not measured yet).
+    fn save_state(&self) -> Option<FixState> {
+        let ins = &self.ins;
+        let mut s = FixState::new();
+        s.put_integer("random", ins.random.state);
+        s.put_integer("distribution_random", ins.distribution.random.state);
+        s.put_integer("next_step", ins.next_step.unwrap_or(-1));
+        s.put_integer("inserted", ins.inserted as i64);
+        s.put_real("inserted_mass", ins.inserted_mass);
+        s.put_real("region_volume", ins.region_volume.unwrap_or(-1.0));
+        Some(s)
+    }
+
+    fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
+        self.ins.random = ParkMiller::from_state(s.integer("random")?)?;
+        self.ins.distribution.random = ParkMiller::from_state(s.integer("distribution_random")?)?;
+        let next = s.integer("next_step")?;
+        self.ins.next_step = (next >= 0).then_some(next);
+        self.ins.inserted = s.integer("inserted")?.max(0) as u64;
+        self.ins.inserted_mass = s.real("inserted_mass")?;
+        let volume = s.real("region_volume")?;
+        self.ins.region_volume = (volume >= 0.0).then_some(volume);
+        Ok(())
     }
 }
 

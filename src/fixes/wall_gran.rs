@@ -12,7 +12,7 @@ use crate::contact::{self, ForceField};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::deck::diagnostic::Diagnostic;
-use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::fix::{Fix, FixState, Stages, StepContext};
 use crate::engine::Simulation;
 
 /// The expected form.
@@ -121,6 +121,41 @@ impl Fix for WallGran {
         if let Some(heat) = &self.heat {
             heat.exchange(ctx.particles, &self.spec.wall, self.group_bit);
         }
+    }
+
+    /// The contact history of every particle with the wall (tangential spring, rolling
+    /// torque, ...), the particles found near the wall at the last neighbour build, and
+    /// whether the heat exchange is switched on.
+    fn save_state(&self) -> Option<FixState> {
+        let mut s = FixState::new().with_per_particle(true);
+        s.put_integer("history_width", self.history.width() as i64);
+        s.put_reals("history", self.history.values().to_vec());
+        s.put_integers("near", self.near.iter().map(|&i| i as i64).collect());
+        s.put_integer(
+            "near_generation",
+            self.near_generation.map_or(-1, |g| g as i64),
+        );
+        s.put_integer("heat_active", i64::from(self.heat.as_ref().is_some_and(|h| h.active)));
+        Some(s)
+    }
+
+    fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
+        let width = s.integer("history_width")?.max(0) as usize;
+        let values = s.reals("history")?.to_vec();
+        if width > 0 && values.len() % width != 0 {
+            return Err(format!(
+                "history holds {} values, not a multiple of its width {width}",
+                values.len()
+            ));
+        }
+        self.history = WallHistory::from_values(width, values);
+        self.near = s.integers("near")?.iter().map(|&i| i as usize).collect();
+        let generation = s.integer("near_generation")?;
+        self.near_generation = (generation >= 0).then_some(generation as u64);
+        if let Some(heat) = self.heat.as_mut() {
+            heat.active = s.integer("heat_active")? != 0;
+        }
+        Ok(())
     }
 
     fn reorder(&mut self, order: &[usize]) {

@@ -8,7 +8,7 @@
 use super::transport::LiquidTransport;
 use super::{INITIAL_CONTENT, LIQUID_CONTENT, TRANSFER_FIX_ID};
 use crate::deck::diagnostic::Diagnostic;
-use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::fix::{Fix, FixState, Stages, StepContext};
 use crate::engine::particles::Particles;
 
 /// The implicit liquid transport fix.
@@ -93,6 +93,24 @@ impl Fix for LiquidTransfer {
 
     fn scalar(&self, particles: &Particles) -> Option<f64> {
         Some(LiquidTransport::total_content(particles))
+    }
+
+    /// Whether (and with what) the initial content was filled in: a restarted run must not
+    /// fill it again over the restored contents. (The contents, fluxes and sources are
+    /// particle columns, stored with the particles.)
+    fn save_state(&self) -> Option<FixState> {
+        let mut s = FixState::new();
+        s.put_reals("initial", self.initial.into_iter().collect());
+        Some(s)
+    }
+
+    fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
+        self.initial = match s.reals("initial")? {
+            [] => None,
+            [c] => Some(*c),
+            more => return Err(format!("'initial' holds {} values", more.len())),
+        };
+        Ok(())
     }
 
     fn vector(&self, particles: &Particles, index: usize) -> Option<f64> {

@@ -2,4 +2,5 @@
 
 pub mod console;
 pub mod dump;
+pub mod restart;
 pub mod thermo;

@@ -25,16 +25,13 @@ pub const COMMANDS: &[&str] = &[
     "origin",
     "partition",
     "read_dump",
-    "read_restart",
     "replicate",
-    "restart",
     "rotate",
     "run_style",
     "run_time",
     "shell",
     "soft_particles",
     "write_dump",
-    "write_restart",
 ];
 
 /// Fix styles.
