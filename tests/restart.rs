@@ -77,11 +77,17 @@ fn continuation(s: &Split) -> (BTreeMap<i64, String>, String) {
     );
     write(
         "in.part1",
-        format!("{create}{define}{init}{}run {n}\nwrite_restart snap.h5\n", dump("dump.part1")),
+        format!(
+            "{create}{define}{init}{}run {n}\nwrite_restart snap.h5\n",
+            dump("dump.part1")
+        ),
     );
     write(
         "in.part2",
-        format!("read_restart snap.h5\n{define}{}run {n}\n", dump("dump.part2")),
+        format!(
+            "read_restart snap.h5\n{define}{}run {n}\n",
+            dump("dump.part2")
+        ),
     );
     run_deck(dir.path(), "in.full");
     run_deck(dir.path(), "in.part1");
@@ -185,7 +191,10 @@ fix integr all nve/sphere
         n: 800,
     });
     let at_split = frames.values().next().unwrap();
-    assert!(column(at_split, 4).iter().any(|q| q.abs() > 1e-6), "heat flows at the split");
+    assert!(
+        column(at_split, 4).iter().any(|q| q.abs() > 1e-6),
+        "heat flows at the split"
+    );
 }
 
 #[test]
@@ -215,7 +224,10 @@ fix integr all nve/sphere
     // Particle 14 (top layer, z = 6 mm) was launched upward at 0.3 m/s: free, it would
     // have risen v t - g t^2 / 2 = 2.3 mm by the split; its bridges hold it within 1 mm.
     let z14 = column(at_split, 3)[13];
-    assert!(z14 - 0.006 < 0.001, "z = {z14}: the bridges hold particle 14");
+    assert!(
+        z14 - 0.006 < 0.001,
+        "z = {z14}: the bridges hold particle 14"
+    );
 }
 
 #[test]
@@ -254,8 +266,14 @@ create_box 1 reg
     });
     assert!(screen.contains("Resetting global state of Fix ins Style insert/rate/region"));
     let count = |f: &String| f.lines().count();
-    let (first, last) = (frames.values().next().unwrap(), frames.values().last().unwrap());
-    assert!(count(first) > 0 && count(last) > count(first), "particles are inserted after the split");
+    let (first, last) = (
+        frames.values().next().unwrap(),
+        frames.values().last().unwrap(),
+    );
+    assert!(
+        count(first) > 0 && count(last) > count(first),
+        "particles are inserted after the split"
+    );
 }
 
 /// A short run writing snapshots with `restart`; returns the folder.
@@ -337,11 +355,17 @@ fn damaged_truncated_and_foreign_files_are_refused_naming_file_and_problem() {
     }
     std::fs::write(&path, &flipped).unwrap();
     let err = refused(dir.path());
-    assert!(err.contains("corrupted") || err.contains("damaged"), "{err}");
+    assert!(
+        err.contains("corrupted") || err.contains("damaged"),
+        "{err}"
+    );
 
     // A byte of a known position value: only the checksum can see it.
     let pattern = 0.0123456789012345f64.to_le_bytes();
-    let at = bytes.windows(8).position(|w| w == pattern).expect("x of particle 1");
+    let at = bytes
+        .windows(8)
+        .position(|w| w == pattern)
+        .expect("x of particle 1");
     let mut one = bytes.clone();
     one[at] ^= 1;
     std::fs::write(&path, &one).unwrap();
@@ -356,7 +380,10 @@ fn damaged_truncated_and_foreign_files_are_refused_naming_file_and_problem() {
     std::fs::write(&path, &bytes).unwrap();
     {
         let file = hdf5::File::open_rw(&path).unwrap();
-        file.attr("format_version").unwrap().write_scalar(&99i64).unwrap();
+        file.attr("format_version")
+            .unwrap()
+            .write_scalar(&99i64)
+            .unwrap();
     }
     assert!(refused(dir.path()).contains("has format version 99; this wetdem reads version 1"));
 }
@@ -381,12 +408,18 @@ fn a_restarted_deck_without_pair_style_or_with_a_lost_fix_state_is_told() {
     );
     std::fs::write(dir.path().join("in.deck"), deck).unwrap();
     run_deck(dir.path(), "in.deck");
-    std::fs::write(dir.path().join("in.nopair"), "read_restart snap.h5\nrun 5\n").unwrap();
+    std::fs::write(
+        dir.path().join("in.nopair"),
+        "read_restart snap.h5\nrun 5\n",
+    )
+    .unwrap();
     let r = common::run_at(dir.path(), &["-in", "in.nopair", "-log", "none"], None);
     assert_eq!(r.status, 1);
     assert!(
-        r.stderr.contains("holds pair_style gran model hertz tangential history")
-            && r.stderr.contains("did not define a pair style after read_restart"),
+        r.stderr
+            .contains("holds pair_style gran model hertz tangential history")
+            && r.stderr
+                .contains("did not define a pair style after read_restart"),
         "{}",
         r.stderr
     );
@@ -410,5 +443,7 @@ fn a_restarted_deck_without_pair_style_or_with_a_lost_fix_state_is_told() {
     .unwrap();
     let r = common::run_at(dir.path(), &["-in", "in.twice", "-log", "none"], None);
     assert_eq!(r.status, 1);
-    assert!(r.stderr.contains("read_restart cannot be used after the box is defined"));
+    assert!(r
+        .stderr
+        .contains("read_restart cannot be used after the box is defined"));
 }

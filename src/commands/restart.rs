@@ -105,12 +105,14 @@ pub fn read_restart(s: &mut Session, a: Args) -> DeckResult<()> {
     let mut sim = Simulation::default();
     // Settings the deck gave before read_restart that the snapshot does not hold.
     sim.lost_policy = s.sim.lost_policy;
-    snapshot.apply(&mut sim).map_err(|m| {
-        word.error(format!("restart file '{path}' is inconsistent: {m}"))
-    })?;
+    snapshot
+        .apply(&mut sim)
+        .map_err(|m| word.error(format!("restart file '{path}' is inconsistent: {m}")))?;
     s.console.line(&format!("Reading restart file {path}"));
-    s.console
-        .line(&format!("  restoring atom style {} from restart", snapshot.atom_style));
+    s.console.line(&format!(
+        "  restoring atom style {} from restart",
+        snapshot.atom_style
+    ));
     let d = sim.domain.as_ref().expect("applied");
     s.console.line(&format!(
         "  orthogonal box = ({} {} {}) to ({} {} {})",
@@ -121,8 +123,11 @@ pub fn read_restart(s: &mut Session, a: Args) -> DeckResult<()> {
         format_g(d.hi.y, 6),
         format_g(d.hi.z, 6)
     ));
-    s.console
-        .line(&format!("  {} atoms (step {})", sim.particles.len(), sim.step));
+    s.console.line(&format!(
+        "  {} atoms (step {})",
+        sim.particles.len(),
+        sim.step
+    ));
     s.restored = Some(Restored {
         file: path,
         fixes: snapshot.fixes,

@@ -1,6 +1,7 @@
 //! `run N [upto] [pre yes|no] [post yes|no]` (run.html) and the output of a run: thermo
 //! lines, dump frames and LIGGGHTS's end-of-run summary.
 
+use crate::commands::restart::write_snapshot;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::numfmt::format_g;
@@ -10,7 +11,6 @@ use crate::engine::fix::Message;
 use crate::engine::run::{RunOptions, RunOutput, RunSummary};
 use crate::engine::Simulation;
 use crate::output::console::Console;
-use crate::commands::restart::write_snapshot;
 use crate::output::dump::Dumps;
 use crate::output::restart::{Restored, Schedule};
 use crate::output::thermo::Thermo;
@@ -61,7 +61,8 @@ impl RunOutput for Printer<'_> {
             self.dumps.write_due(sim, self.vars)?;
             if self.restart.due(sim.step) {
                 let path = self.restart.take_file(sim.step);
-                write_snapshot(sim, self.sources, self.restored, &path).map_err(Diagnostic::error)?;
+                write_snapshot(sim, self.sources, self.restored, &path)
+                    .map_err(Diagnostic::error)?;
             }
             Ok(())
         }

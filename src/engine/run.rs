@@ -15,6 +15,8 @@
 //! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
 //! current velocities and no history update, and warns about a timestep that is large for
 //! the contact stiffness and about large initial overlaps ([`super::stability`]).
+//! The first run after `read_restart` skips it ([`RunOptions::resume`]): the snapshot's
+//! forces and neighbour state are those the next step needs (docs/restart.md).
 //!
 //! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats;
 //! variables go through [`VariableSource`], so it knows nothing of the deck language.

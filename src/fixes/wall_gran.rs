@@ -135,7 +135,10 @@ impl Fix for WallGran {
             "near_generation",
             self.near_generation.map_or(-1, |g| g as i64),
         );
-        s.put_integer("heat_active", i64::from(self.heat.as_ref().is_some_and(|h| h.active)));
+        s.put_integer(
+            "heat_active",
+            i64::from(self.heat.as_ref().is_some_and(|h| h.active)),
+        );
         Some(s)
     }
 

@@ -40,8 +40,8 @@ pub fn read(path: &str) -> Result<Snapshot, String> {
             "is not a wetdem restart snapshot (its format is '{format}')"
         )));
     }
-    let version = read_int_attr(&file, "format_version")
-        .map_err(|e| fail(format!("is damaged: {e}")))?;
+    let version =
+        read_int_attr(&file, "format_version").map_err(|e| fail(format!("is damaged: {e}")))?;
     if version != FORMAT_VERSION {
         return Err(fail(format!(
             "has format version {version}; this wetdem reads version {FORMAT_VERSION}"
@@ -73,8 +73,12 @@ fn at<T>(what: &str, r: hdf5::Result<T>) -> Result<T, String> {
 }
 
 fn read_text_attr(loc: &Location, name: &str) -> Result<String, String> {
-    at(name, loc.attr(name).and_then(|a| a.read_scalar::<VarLenUnicode>()))
-        .map(|v| v.as_str().to_string())
+    at(
+        name,
+        loc.attr(name)
+            .and_then(|a| a.read_scalar::<VarLenUnicode>()),
+    )
+    .map(|v| v.as_str().to_string())
 }
 
 fn read_int_attr(loc: &Location, name: &str) -> Result<i64, String> {
@@ -100,7 +104,8 @@ fn integers(g: &Group, name: &str) -> Result<Vec<i64>, String> {
 fn string(g: &Group, name: &str) -> Result<String, String> {
     at(
         name,
-        g.dataset(name).and_then(|d| d.read_scalar::<VarLenUnicode>()),
+        g.dataset(name)
+            .and_then(|d| d.read_scalar::<VarLenUnicode>()),
     )
     .map(|v| v.as_str().to_string())
 }
@@ -214,9 +219,7 @@ fn read_fix(fixes: &Group, id: &str) -> Result<FixData, String> {
         let kind = at(&key, ds.dtype().and_then(|t| t.to_descriptor()))?;
         let value = match kind {
             TypeDescriptor::Float(_) => StateValue::Reals(at(&key, ds.read_raw::<f64>())?),
-            TypeDescriptor::Integer(_) => {
-                StateValue::Integers(at(&key, ds.read_raw::<i64>())?)
-            }
+            TypeDescriptor::Integer(_) => StateValue::Integers(at(&key, ds.read_raw::<i64>())?),
             _ => StateValue::Text(string(&g, &key)?),
         };
         state.put(&key, value);

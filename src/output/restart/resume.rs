@@ -72,7 +72,11 @@ impl Restored {
     /// Before a run: fixes defined again take their state back, the pair style its
     /// contact list; decides whether the run resumes exactly. `explicit_pre`: the run
     /// command said `pre yes`, which recomputes the set-up forces as LIGGGHTS does.
-    pub fn adopt(&mut self, sim: &mut Simulation, explicit_pre: bool) -> Result<Adopted, Diagnostic> {
+    pub fn adopt(
+        &mut self,
+        sim: &mut Simulation,
+        explicit_pre: bool,
+    ) -> Result<Adopted, Diagnostic> {
         let mut messages = Vec::new();
         let mut warnings = Vec::new();
         for fix in &mut sim.fixes {

@@ -233,7 +233,9 @@ impl Snapshot {
                     GlobalValue::PerTypePair { n, values } => {
                         ("peratomtypepair", *n as i64, values.clone())
                     }
-                    GlobalValue::Matrix { cols, values } => ("matrix", *cols as i64, values.clone()),
+                    GlobalValue::Matrix { cols, values } => {
+                        ("matrix", *cols as i64, values.clone())
+                    }
                 };
                 PropertyData {
                     name: name.to_string(),
@@ -286,10 +288,7 @@ impl Snapshot {
         Ok(Snapshot {
             units: sim.units,
             dimension: i64::from(sim.dimension),
-            atom_style: sim
-                .atom_style
-                .clone()
-                .unwrap_or_else(|| "granular".into()),
+            atom_style: sim.atom_style.clone().unwrap_or_else(|| "granular".into()),
             ntypes: sim.ntypes as i64,
             step: sim.step,
             dt: sim.dt,
@@ -425,9 +424,17 @@ impl Snapshot {
             ("density", p.density.len(), n),
             ("mass", p.mass.len(), n),
             ("image", p.image.len(), 3 * n),
-            ("neighbor/x_hold", self.neighbor.x_hold.len() / 3, self.neighbor.r_hold.len()),
+            (
+                "neighbor/x_hold",
+                self.neighbor.x_hold.len() / 3,
+                self.neighbor.r_hold.len(),
+            ),
             ("box corners", self.box_corners.len(), 12),
-            ("groups", self.groups.len(), crate::engine::groups::MAX_GROUPS),
+            (
+                "groups",
+                self.groups.len(),
+                crate::engine::groups::MAX_GROUPS,
+            ),
         ];
         for (what, got, want) in lengths {
             if got != want {
@@ -435,7 +442,10 @@ impl Snapshot {
             }
         }
         if let Some(&k) = p.kind.iter().find(|&&k| k < 1 || k > self.ntypes) {
-            return Err(format!("a particle has type {k}, outside 1..{}", self.ntypes));
+            return Err(format!(
+                "a particle has type {k}, outside 1..{}",
+                self.ntypes
+            ));
         }
         if p.id.iter().any(|&id| id < 1) {
             return Err("a particle ID is below 1".into());
@@ -523,7 +533,11 @@ impl Snapshot {
                 (
                     v[0],
                     v[1],
-                    [n.sort_n[0] as usize, n.sort_n[1] as usize, n.sort_n[2] as usize],
+                    [
+                        n.sort_n[0] as usize,
+                        n.sort_n[1] as usize,
+                        n.sort_n[2] as usize,
+                    ],
                 )
             }),
             next: n.sort_next,

@@ -93,7 +93,11 @@ fn write_file(s: &Snapshot, path: &str) -> hdf5::Result<()> {
     let file = hdf5::File::create(path)?;
     attr_text(&file, "format", FORMAT)?;
     attr_int(&file, "format_version", FORMAT_VERSION)?;
-    attr_text(&file, "creator", concat!("wetdem ", env!("CARGO_PKG_VERSION")))?;
+    attr_text(
+        &file,
+        "creator",
+        concat!("wetdem ", env!("CARGO_PKG_VERSION")),
+    )?;
     attr_text(&file, "units", units_name(s.units))?;
     attr_int(&file, "dimension", s.dimension)?;
     attr_text(&file, "atom_style", &s.atom_style)?;
@@ -125,7 +129,10 @@ fn write_file(s: &Snapshot, path: &str) -> hdf5::Result<()> {
 
     let props = file.create_group("global_properties")?;
     for q in &s.properties {
-        let ds = props.new_dataset::<f64>().shape([q.values.len()]).create(q.name.as_str())?;
+        let ds = props
+            .new_dataset::<f64>()
+            .shape([q.values.len()])
+            .create(q.name.as_str())?;
         ds.write_raw(&q.values)?;
         attr_text(&ds, "fix_id", &q.fix_id)?;
         attr_text(&ds, "style", &q.style)?;
