@@ -30,11 +30,11 @@ fn an_unknown_command_suggests_the_closest_name() {
 
 #[test]
 fn a_liggghts_command_wetdem_lacks_is_named_as_not_supported_yet() {
-    let run = deck("write_restart file.rst\n", &[]);
+    let run = deck("minimize 1e-4 1e-6 100 1000\n", &[]);
     assert_eq!(run.status, 1);
     assert!(run
         .stderr
-        .starts_with("in.deck:1:1: error: not supported yet: write_restart\n"));
+        .starts_with("in.deck:1:1: error: not supported yet: minimize\n"));
 }
 
 #[test]

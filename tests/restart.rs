@@ -232,34 +232,22 @@ fix integr all nve/sphere
 
 #[test]
 fn insertion_with_its_random_state_mid_run_continues_bitwise() {
-    let define = "neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.0e-5
-fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+    // HERTZ_BOX up to create_box makes the box; its materials and pair style come again.
+    let (create, materials) =
+        common::HERTZ_BOX.split_at(common::HERTZ_BOX.find("neighbor").unwrap());
+    let define = format!(
+        "{materials}fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix zwall all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix integr all nve/sphere
 fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.004
 fix pdd1 all particledistribution/discrete 15485867 1 pts1 1.0
 region feed block -0.04 0.04 -0.04 0.04 0.01 0.05 units box
 fix ins all insert/rate/region seed 32452867 distributiontemplate pdd1 verbose no nparticles INF massrate 0.5 insert_every 100 overlapcheck yes vel constant 0. 0. -0.5 region feed
-";
+"
+    );
     let (frames, screen) = continuation(&Split {
-        create: "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 0.0 0.1 units box
-create_box 1 reg
-",
-        define,
+        create,
+        define: &define,
         init: "",
         columns: "x y z vx vy vz",
         n: 1550,

@@ -93,12 +93,8 @@ fn read_reals_attr(loc: &Location, name: &str) -> Result<Vec<f64>, String> {
     at(name, loc.attr(name).and_then(|a| a.read_raw::<f64>()))
 }
 
-fn reals(g: &Group, name: &str) -> Result<Vec<f64>, String> {
-    at(name, g.dataset(name).and_then(|d| d.read_raw::<f64>()))
-}
-
-fn integers(g: &Group, name: &str) -> Result<Vec<i64>, String> {
-    at(name, g.dataset(name).and_then(|d| d.read_raw::<i64>()))
+fn array<T: hdf5::H5Type>(g: &Group, name: &str) -> Result<Vec<T>, String> {
+    at(name, g.dataset(name).and_then(|d| d.read_raw::<T>()))
 }
 
 fn string(g: &Group, name: &str) -> Result<String, String> {
@@ -163,10 +159,10 @@ fn read_snapshot(file: &hdf5::File) -> Result<Snapshot, String> {
         Some(PairData {
             model: read_text_attr(&g, "model")?,
             range_factor: read_real_attr(&g, "range_factor")?,
-            slots: integers(&g, "slots")?,
-            owner: integers(&g, "owner")?,
-            partner: integers(&g, "partner")?,
-            history: reals(&g, "history")?,
+            slots: array(&g, "slots")?,
+            owner: array(&g, "owner")?,
+            partner: array(&g, "partner")?,
+            history: array(&g, "history")?,
         })
     } else {
         None
@@ -238,16 +234,16 @@ fn read_neighbor(g: &Group) -> Result<NeighborData, String> {
         every: read_int_attr(g, "every")?,
         check: read_int_attr(g, "check")? != 0,
         once: read_int_attr(g, "once")? != 0,
-        exclude_types: integers(g, "exclude_types")?,
-        exclude_groups: integers(g, "exclude_groups")?,
-        x_hold: reals(g, "x_hold")?,
-        r_hold: reals(g, "r_hold")?,
+        exclude_types: array(g, "exclude_types")?,
+        exclude_groups: array(g, "exclude_groups")?,
+        x_hold: array(g, "x_hold")?,
+        r_hold: array(g, "r_hold")?,
         forced: read_int_attr(g, "forced")? != 0,
         ago: read_int_attr(g, "ago")?,
         cut_neigh_max: read_real_attr(g, "cut_neigh_max")?,
         generation: read_int_attr(g, "generation")?,
-        sort_lo_inv: reals(g, "sort_bins_lo_inv")?,
-        sort_n: integers(g, "sort_bins_n")?,
+        sort_lo_inv: array(g, "sort_bins_lo_inv")?,
+        sort_n: array(g, "sort_bins_n")?,
         sort_next: read_int_attr(g, "sort_next")?,
     })
 }
@@ -267,18 +263,18 @@ fn read_particles(g: &Group) -> Result<ParticleData, String> {
         })
         .collect::<Result<_, String>>()?;
     Ok(ParticleData {
-        id: integers(g, "id")?,
-        kind: integers(g, "type")?,
-        mask: integers(g, "mask")?,
-        x: reals(g, "x")?,
-        v: reals(g, "v")?,
-        f: reals(g, "f")?,
-        omega: reals(g, "omega")?,
-        torque: reals(g, "torque")?,
-        radius: reals(g, "radius")?,
-        density: reals(g, "density")?,
-        mass: reals(g, "mass")?,
-        image: integers(g, "image")?,
+        id: array(g, "id")?,
+        kind: array(g, "type")?,
+        mask: array(g, "mask")?,
+        x: array(g, "x")?,
+        v: array(g, "v")?,
+        f: array(g, "f")?,
+        omega: array(g, "omega")?,
+        torque: array(g, "torque")?,
+        radius: array(g, "radius")?,
+        density: array(g, "density")?,
+        mass: array(g, "mass")?,
+        image: array(g, "image")?,
         max_id: read_int_attr(g, "max_id")?,
         columns,
     })

@@ -36,27 +36,14 @@ fn attr_reals(loc: &Location, name: &str, values: &[f64]) -> hdf5::Result<()> {
         .write_raw(values)
 }
 
-/// A float64 dataset of `values.len() / width` rows of `width` (1: a plain array).
-fn reals(g: &Group, name: &str, values: &[f64], width: usize) -> hdf5::Result<()> {
+/// A dataset of `values.len() / width` rows of `width` (1: a plain array).
+fn array<T: hdf5::H5Type>(g: &Group, name: &str, values: &[T], width: usize) -> hdf5::Result<()> {
     let shape = if width == 1 {
         vec![values.len()]
     } else {
         vec![values.len() / width, width]
     };
-    g.new_dataset::<f64>()
-        .shape(shape)
-        .create(name)?
-        .write_raw(values)
-}
-
-/// An int64 dataset, as [`reals`].
-fn integers(g: &Group, name: &str, values: &[i64], width: usize) -> hdf5::Result<()> {
-    let shape = if width == 1 {
-        vec![values.len()]
-    } else {
-        vec![values.len() / width, width]
-    };
-    g.new_dataset::<i64>()
+    g.new_dataset::<T>()
         .shape(shape)
         .create(name)?
         .write_raw(values)
@@ -145,10 +132,10 @@ fn write_file(s: &Snapshot, path: &str) -> hdf5::Result<()> {
         let g = file.create_group("pair")?;
         attr_text(&g, "model", &pair.model)?;
         attr_real(&g, "range_factor", pair.range_factor)?;
-        integers(&g, "slots", &pair.slots, 1)?;
-        integers(&g, "owner", &pair.owner, 1)?;
-        integers(&g, "partner", &pair.partner, 1)?;
-        reals(&g, "history", &pair.history, pair.slots.len().max(1))?;
+        array(&g, "slots", &pair.slots, 1)?;
+        array(&g, "owner", &pair.owner, 1)?;
+        array(&g, "partner", &pair.partner, 1)?;
+        array(&g, "history", &pair.history, pair.slots.len().max(1))?;
     }
 
     let fixes = file.create_group("fixes")?;
@@ -160,8 +147,8 @@ fn write_file(s: &Snapshot, path: &str) -> hdf5::Result<()> {
         for (key, value) in fix.state.entries() {
             order.push(key.to_string());
             match value {
-                StateValue::Reals(v) => reals(&g, key, v, 1)?,
-                StateValue::Integers(v) => integers(&g, key, v, 1)?,
+                StateValue::Reals(v) => array(&g, key, v, 1)?,
+                StateValue::Integers(v) => array(&g, key, v, 1)?,
                 StateValue::Text(v) => string(&g, key, v).map(|_| ())?,
             }
         }
@@ -197,21 +184,21 @@ fn write_neighbor(g: &Group, s: &Snapshot) -> hdf5::Result<()> {
     attr_real(g, "cut_neigh_max", n.cut_neigh_max)?;
     attr_int(g, "generation", n.generation)?;
     attr_int(g, "sort_next", n.sort_next)?;
-    integers(g, "exclude_types", &n.exclude_types, 2)?;
-    integers(g, "exclude_groups", &n.exclude_groups, 2)?;
-    reals(g, "x_hold", &n.x_hold, 3)?;
-    reals(g, "r_hold", &n.r_hold, 1)?;
-    reals(g, "sort_bins_lo_inv", &n.sort_lo_inv, 1)?;
-    integers(g, "sort_bins_n", &n.sort_n, 1)
+    array(g, "exclude_types", &n.exclude_types, 2)?;
+    array(g, "exclude_groups", &n.exclude_groups, 2)?;
+    array(g, "x_hold", &n.x_hold, 3)?;
+    array(g, "r_hold", &n.r_hold, 1)?;
+    array(g, "sort_bins_lo_inv", &n.sort_lo_inv, 1)?;
+    array(g, "sort_bins_n", &n.sort_n, 1)
 }
 
 fn write_particles(g: &Group, s: &Snapshot) -> hdf5::Result<()> {
     let p = &s.particles;
     attr_int(g, "count", p.id.len() as i64)?;
     attr_int(g, "max_id", p.max_id)?;
-    integers(g, "id", &p.id, 1)?;
-    integers(g, "type", &p.kind, 1)?;
-    integers(g, "mask", &p.mask, 1)?;
+    array(g, "id", &p.id, 1)?;
+    array(g, "type", &p.kind, 1)?;
+    array(g, "mask", &p.mask, 1)?;
     for (name, v) in [
         ("x", &p.x),
         ("v", &p.v),
@@ -219,12 +206,12 @@ fn write_particles(g: &Group, s: &Snapshot) -> hdf5::Result<()> {
         ("omega", &p.omega),
         ("torque", &p.torque),
     ] {
-        reals(g, name, v, 3)?;
+        array(g, name, v, 3)?;
     }
-    reals(g, "radius", &p.radius, 1)?;
-    reals(g, "density", &p.density, 1)?;
-    reals(g, "mass", &p.mass, 1)?;
-    integers(g, "image", &p.image, 3)?;
+    array(g, "radius", &p.radius, 1)?;
+    array(g, "density", &p.density, 1)?;
+    array(g, "mass", &p.mass, 1)?;
+    array(g, "image", &p.image, 3)?;
     let props = g.create_group("properties")?;
     let mut order = Vec::new();
     for c in &p.columns {
