@@ -16,6 +16,8 @@
 //! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
 //! current velocities and no history update, and warns about a timestep that is large for
 //! the contact stiffness and about large initial overlaps ([`super::stability`]).
+//! The first run after `read_restart` skips it ([`RunOptions::resume`]): the snapshot's
+//! forces and neighbour state are those the next step needs (docs/restart.md).
 //!
 //! Output goes through [`RunOutput`], so the loop knows nothing of thermo or dump formats;
 //! variables go through [`VariableSource`], so it knows nothing of the deck language.
@@ -74,6 +76,11 @@ pub struct RunOptions {
     pub steps: u64,
     /// `pre yes|no`: redo the set-up (forces from the current velocities, output) first.
     pub pre: bool,
+    /// The first run after `read_restart`, with the state exactly as the snapshot stored
+    /// it: the set-up keeps the stored forces, pair list, histories and neighbour state
+    /// (no neighbour build, no force pass, no fix `setup`), so that the steps continue
+    /// those of the uninterrupted run bitwise (docs/restart.md). Overrides `pre`.
+    pub resume: bool,
 }
 
 /// Wall-clock time of the parts of a run, for the summary.
@@ -145,7 +152,15 @@ impl Simulation {
         if self.domain.is_none() {
             return Err(Diagnostic::error("run needs the box").hint("create it with create_box"));
         }
-        if options.pre || self.pair_field_missing() || self.neighbor_state.is_stale(&self.particles)
+        if options.resume && !self.neighbor_state.is_stale(&self.particles) {
+            // Restarted: the fields and fixes are initialised, the forces are those stored.
+            self.prepare(out)?;
+            let t = Instant::now();
+            out.write(self, true, false)?;
+            timings.output += t.elapsed();
+        } else if options.pre
+            || self.pair_field_missing()
+            || self.neighbor_state.is_stale(&self.particles)
         {
             self.setup(out, vars, timings)?;
         } else {
