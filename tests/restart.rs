@@ -230,6 +230,48 @@ fix integr all nve/sphere
     );
 }
 
+/// Evaporation (Gunn, mass and size following the liquid) on top of conduction from a hot
+/// wall and liquid bridges: the films, temperatures, radii and the fix's ledger continue
+/// bitwise.
+#[test]
+fn evaporation_with_bridges_and_heat_continues_bitwise() {
+    let define = format!(
+        "{MATERIALS}fix lb1 all property/global surfaceLiquidContentInitial scalar 1.0
+fix lb2 all property/global surfaceTension scalar 0.072
+fix lb3 all property/global fluidViscosity scalar 0.001
+fix lb4 all property/global contactAngle peratomtype 0.5 0.5
+fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
+fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
+fix ftco all property/global thermalConductivity peratomtype 20. 100.
+fix ftca all property/global thermalCapacity peratomtype 80. 50.
+fix ev1 all property/global latentHeat peratomtype 2.257e6 2.257e6
+fix ev2 all property/global tempEvaporate peratomtype 373.15 373.15
+fix ev3 all property/global liquidHeatCapacity peratomtype 4186 4186
+pair_style gran model hertz tangential history cohesion easo/capillary/viscous
+pair_coeff * *
+fix heattransfer all heat/gran/conduction initial_temperature 340.
+fix evap all liquidtransport/evaporation evaporation_model Gunn variable_properties {{mass,size}}
+{SIDE_WALLS}fix zw1 all wall/gran model hertz tangential history primitive type 2 zplane 0.0 temperature 400.
+fix integr all nve/sphere
+variable led equal f_evap[2]+f_evap[5]
+variable ledger atom v_led
+"
+    );
+    let (frames, screen) = continuation(&Split {
+        create: &format!("{HEADER}{BED}"),
+        define: &define,
+        init: "run 0\nset atom 1 property/atom surfaceLiquidContent 3.0\nset atom 14 vz 0.3\n",
+        columns: "x z vz radius mass f_Temp[0] f_surfaceLiquidContent[0] f_evaporatedMassAccumulated[0] v_ledger",
+        n: 700,
+    });
+    assert!(screen.contains("Style liquidtransport/evaporation from restart file info"));
+    let at_split = frames.values().next().unwrap();
+    assert!(
+        column(at_split, 8).iter().any(|&m| m > 0.0),
+        "liquid evaporates at the split"
+    );
+}
+
 #[test]
 fn insertion_with_its_random_state_mid_run_continues_bitwise() {
     // HERTZ_BOX up to create_box makes the box; its materials and pair style come again.

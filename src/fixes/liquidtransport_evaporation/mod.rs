@@ -46,6 +46,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::fix_state::FixState;
 use crate::engine::particles::{sphere_volume, Particles};
 use crate::engine::{Report, Simulation, Units};
 use crate::evaporation::config::{self, EvaporationConfig};
@@ -393,9 +394,14 @@ impl Fix for LiquidEvaporation {
         }
         if self.variable() {
             dry_solid::create(ctx.particles);
-            self.wet_all(ctx.particles);
         }
         if !self.started {
+            // Later runs leave mass and radius as the last step set them (a `set` of the
+            // content between runs reaches them at the next step), so that a run continued
+            // from a restart file sees exactly the uninterrupted run's particles.
+            if self.variable() {
+                self.wet_all(ctx.particles);
+            }
             self.ledger
                 .book(liquid_masses(ctx.particles, self.evaporator.liquid_density));
             self.started = true;
@@ -488,6 +494,52 @@ impl Fix for LiquidEvaporation {
         }
         let k = LEDGER_NAMES.iter().position(|&n| n == name)?;
         self.vector(particles, k + 1)
+    }
+
+    /// The ledger (with each particle's booked liquid), the deleted solids, the droplets
+    /// waiting for deletion and the flags; the per-particle columns (content, fluxes,
+    /// evaporatedMassAccumulated, solidMass, solidRadius) are stored with the particles.
+    fn save_state(&self) -> Option<FixState> {
+        let mut s = FixState::new().with_per_particle(true);
+        s.put_reals("initial", self.initial.into_iter().collect());
+        let l = &self.ledger;
+        s.put_reals(
+            "ledger",
+            vec![l.supplied, l.evaporated, l.deleted, l.latent_heat],
+        );
+        s.put_reals("held", l.held.clone());
+        s.put_reals("deleted_solid", self.deleted_solid.clone());
+        s.put_integers("doomed", self.doomed.iter().map(|&i| i as i64).collect());
+        s.put_integers(
+            "flags",
+            vec![
+                i64::from(self.fresh),
+                i64::from(self.started),
+                i64::from(self.warned_gunn),
+            ],
+        );
+        Some(s)
+    }
+
+    fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
+        self.initial = s.reals("initial")?.first().copied();
+        let [supplied, evaporated, deleted, latent_heat] = *s.reals("ledger")? else {
+            return Err("state entry 'ledger' must hold 4 values".into());
+        };
+        self.ledger = Ledger {
+            supplied,
+            evaporated,
+            deleted,
+            latent_heat,
+            held: s.reals("held")?.to_vec(),
+        };
+        self.deleted_solid = s.reals("deleted_solid")?.to_vec();
+        self.doomed = s.integers("doomed")?.iter().map(|&i| i as usize).collect();
+        let [fresh, started, warned] = *s.integers("flags")? else {
+            return Err("state entry 'flags' must hold 3 values".into());
+        };
+        (self.fresh, self.started, self.warned_gunn) = (fresh != 0, started != 0, warned != 0);
+        Ok(())
     }
 
     fn reorder(&mut self, order: &[usize]) {
