@@ -52,7 +52,10 @@ fn the_bundled_dryer_example_dries_the_bed_and_writes_its_outputs() {
         // the hottest bead stays below the plate, the liquid decreases, and the ledger
         // closes (thermo prints 8 digits: the imbalance is below 1e-12 of the liquid).
         assert!(t.at(last, "tmax") < 400.0, "{model}");
-        assert!(t.at(last, "liquid") < 0.9 * t.at(first, "liquid"), "{model}");
+        assert!(
+            t.at(last, "liquid") < 0.9 * t.at(first, "liquid"),
+            "{model}"
+        );
         assert!(t.at(last, "evaporat") > 0.0);
         assert!(t.at(last, "imbalanc").abs() < 1e-12 * t.at(first, "supplied"));
         for file in [

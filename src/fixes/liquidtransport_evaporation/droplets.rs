@@ -1,7 +1,9 @@
 //! droplet_solid materials (decision 18): spray droplets, liquid with a small solid content.
 //! A material is a droplet material when its `dropletSolid` flag is 1:
 //!
-//!     fix ID all property/global dropletSolid peratomtype 0 1   # type 2 is a spray droplet
+//! ```text
+//! fix ID all property/global dropletSolid peratomtype 0 1   # type 2 is a spray droplet
+//! ```
 //!
 //! (absent: no droplet materials). A droplet's mass and radius always follow its liquid, as
 //! with `variable_properties {mass,size}`, and its thermal mass includes the liquid's,

@@ -1,7 +1,9 @@
 //! The liquid ledger of `fix liquidtransport/evaporation` (decision 16): every liquid mass
 //! that enters or leaves the particles is booked, so that
 //!
-//!     supplied = on particles + evaporated + deleted
+//! ```text
+//! supplied = on particles + evaporated + deleted
+//! ```
 //!
 //! closes to round-off at every step. *Supplied* is the liquid the particles had at the
 //! fix's first run plus what came later (inserted particles, `liquidSource`, contents changed
