@@ -68,23 +68,41 @@ mod beds {
             .collect()
     }
 
+    /// A deck is named by its file (`in.packing`) or, where two tutorials share a file
+    /// name, by `FOLDER/FILE` (`heatTransfer_1/in.heatGran`); its references are in
+    /// tests/regression/tutorial_<file without "in."> or tutorial_<FOLDER>.
+    fn case_name(deck: &str) -> &str {
+        match deck.split_once('/') {
+            Some((folder, _)) => folder,
+            None => &deck[3..],
+        }
+    }
+
+    fn deck_file(deck: &str) -> &str {
+        deck.rsplit('/').next().unwrap()
+    }
+
     fn reference(deck: &str, file: &str) -> HashMap<String, f64> {
         let root = env!("CARGO_MANIFEST_DIR");
-        let path = format!("{root}/tests/regression/tutorial_{}/{file}", &deck[3..]);
+        let path = format!(
+            "{root}/tests/regression/tutorial_{}/{file}",
+            case_name(deck)
+        );
         parse(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}")))
     }
 
     /// Runs the deck unmodified with wetdem in a fresh folder and summarises the bed.
     fn run_wetdem(folder: &str, deck: &str) -> HashMap<String, f64> {
         let dir = tempfile::tempdir().unwrap();
+        let file = deck_file(deck);
         std::fs::copy(
-            Path::new(EXAMPLES).join(folder).join(deck),
-            dir.path().join(deck),
+            Path::new(EXAMPLES).join(folder).join(file),
+            dir.path().join(file),
         )
         .expect("liggghts-doc is installed (scripts/setup)");
         std::fs::create_dir(dir.path().join("post")).unwrap();
         let out = Command::new(env!("CARGO_BIN_EXE_wetdem"))
-            .args(["-in", deck])
+            .args(["-in", file])
             .current_dir(dir.path())
             .output()
             .unwrap();
@@ -109,8 +127,11 @@ mod beds {
     }
 
     /// Relative floors of the tolerance of each kind of quantity (see the module comment):
-    /// (atoms, height, phi, kinetic energy as log10 difference).
-    const FLOORS: (f64, f64, f64, f64) = (0.0, 0.02, 0.02, 0.3);
+    /// (atoms, height, phi, kinetic energy as log10 difference, temperature statistics).
+    /// The temperature statistics of the heat decks (scripts/tutorial-bed) are relative
+    /// (ln) differences with a floor of 2 %: the conduction law itself is reproduced to
+    /// round-off on the regression decks, what differs is the packing it acts in.
+    const FLOORS: (f64, f64, f64, f64, f64) = (0.0, 0.02, 0.02, 0.3, 0.02);
 
     /// The allowed difference of `key` between wetdem and LIGGGHTS: twice the largest
     /// difference between LIGGGHTS's three seeds, at least the floor.
@@ -122,6 +143,7 @@ mod beds {
             "atoms" => FLOORS.0,
             "height" => FLOORS.1,
             "phi" => FLOORS.2,
+            k if k.starts_with("t_") => FLOORS.4,
             _ => FLOORS.3,
         };
         (2.0 * spread).max(floor)
@@ -155,6 +177,11 @@ mod beds {
             "in.noCohesion",
             "phi",
             "wetdem's bed is 2-4 % denser than all three LIGGGHTS seeds (same sign on noHysteresis): suspected systematic difference",
+        ),
+        (
+            "heatTransfer_1/in.heatGran",
+            "ke_10000",
+            "settling: wetdem's kinetic energy at step 10000 is twice all three LIGGGHTS seeds' (1.07e-3 against 5.2-5.7e-4 J), the height and phi agree: the same suspected settling difference as noCohesion",
         ),
     ];
 
@@ -224,5 +251,17 @@ mod beds {
     #[test]
     fn packing() {
         compare("packing", "in.packing");
+    }
+
+    /// heatTransfer_1: half the settled bed set to 800 K conducts towards the rest.
+    #[test]
+    fn heat_transfer_1() {
+        compare("heatTransfer_1", "heatTransfer_1/in.heatGran");
+    }
+
+    /// heatTransfer_2: particles with +1.5 W and -1.5 W sources in the settled bed.
+    #[test]
+    fn heat_transfer_2() {
+        compare("heatTransfer_2", "heatTransfer_2/in.heatGran");
     }
 }
