@@ -181,7 +181,7 @@ mod beds {
         (
             "heatTransfer_1/in.heatGran",
             "ke_10000",
-            "settling: wetdem's kinetic energy at step 10000 is twice all three LIGGGHTS seeds' (1.07e-3 against 5.2-5.7e-4 J), the height and phi agree: the same suspected settling difference as noCohesion",
+            "late settling: the kinetic energy fluctuates by factors of 2-3 from one thousand steps to the next (wetdem/LIGGGHTS 0.75 at step 8000, 2.1 at 10000, 0.58 at 16000); the three LIGGGHTS seeds happen to agree at 10000 (5.2-5.7e-4 J), which underestimates the scatter",
         ),
     ];
 
