@@ -141,6 +141,15 @@ timestep 1.0e-5
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 ";
 
+/// The liquid bridge properties (1 % liquid, water's surface tension and viscosity).
+const BRIDGES: &str = "fix lb1 all property/global surfaceLiquidContentInitial scalar 1.0
+fix lb2 all property/global surfaceTension scalar 0.072
+fix lb3 all property/global fluidViscosity scalar 0.001
+fix lb4 all property/global contactAngle peratomtype 0.5 0.5
+fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
+fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
+";
+
 const SIDE_WALLS: &str = "fix xw1 all wall/gran model hertz tangential history rolling_friction cdt primitive type 1 xplane 0.0
 fix xw2 all wall/gran model hertz tangential history rolling_friction cdt primitive type 1 xplane 0.012
 fix yw1 all wall/gran model hertz tangential history rolling_friction cdt primitive type 1 yplane 0.0
@@ -200,13 +209,7 @@ fix integr all nve/sphere
 #[test]
 fn liquid_bridges_active_across_the_split_continue_bitwise() {
     let define = format!(
-        "{MATERIALS}fix lb1 all property/global surfaceLiquidContentInitial scalar 1.0
-fix lb2 all property/global surfaceTension scalar 0.072
-fix lb3 all property/global fluidViscosity scalar 0.001
-fix lb4 all property/global contactAngle peratomtype 0.5 0.5
-fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
-fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
-pair_style gran model hertz tangential history cohesion easo/capillary/viscous
+        "{MATERIALS}{BRIDGES}pair_style gran model hertz tangential history cohesion easo/capillary/viscous
 pair_coeff * *
 {SIDE_WALLS}fix zw1 all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix integr all nve/sphere
@@ -236,13 +239,7 @@ fix integr all nve/sphere
 #[test]
 fn evaporation_with_bridges_and_heat_continues_bitwise() {
     let define = format!(
-        "{MATERIALS}fix lb1 all property/global surfaceLiquidContentInitial scalar 1.0
-fix lb2 all property/global surfaceTension scalar 0.072
-fix lb3 all property/global fluidViscosity scalar 0.001
-fix lb4 all property/global contactAngle peratomtype 0.5 0.5
-fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
-fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
-fix ftco all property/global thermalConductivity peratomtype 20. 100.
+        "{MATERIALS}{BRIDGES}fix ftco all property/global thermalConductivity peratomtype 20. 100.
 fix ftca all property/global thermalCapacity peratomtype 80. 50.
 fix ev1 all property/global latentHeat peratomtype 2.257e6 2.257e6
 fix ev2 all property/global tempEvaporate peratomtype 373.15 373.15
