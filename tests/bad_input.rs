@@ -39,14 +39,23 @@ fn a_nan_position_stops_the_run_naming_particle_and_step() {
     );
 }
 
-/// LIGGGHTS 3.8 drops a particle that leaves through a fixed face without a word
-/// (`thermo_modify lost ignore` is its default, observed with a bead shot through the top);
-/// `lost warn` names the first lost particle, where it was and the step; `lost error` stops.
+/// LIGGGHTS 3.8 drops a particle that leaves through a fixed face without a word (observed
+/// with a bead shot through the top); wetdem drops it too and by default warns once per
+/// run; `lost ignore` is silent, `lost warn` names the first lost particle, where it was
+/// and the step at every loss; `lost error` stops.
 #[test]
 fn particles_leaving_a_fixed_boundary_follow_thermo_modify_lost() {
     // 10 m/s upwards from z = 0.05: through z = 0.1 near step 500 (dt 1e-5).
     let shot = "set atom 2 vz 10";
-    let ignore = common::deck(&beads(shot, "run 1000\n"), &[]);
+    let default = common::deck(&beads(shot, "run 1000\n"), &[]);
+    assert_eq!(default.status, 0, "{}", default.stderr);
+    assert_eq!(
+        default.stderr.matches("left the box").count(),
+        1,
+        "{}",
+        default.stderr
+    );
+    let ignore = common::deck(&beads(shot, "thermo_modify lost ignore\nrun 1000\n"), &[]);
     assert_eq!(ignore.status, 0, "{}", ignore.stderr);
     assert!(!ignore.stderr.contains("left the box"), "{}", ignore.stderr);
     let atoms: Vec<&str> = ignore

@@ -104,6 +104,8 @@ pub struct Simulation {
     pub pair: Option<run::PairStyle>,
     /// What happens to particles that leave through a fixed boundary.
     pub lost_policy: run::LostPolicy,
+    /// The default lost-particle warning was given in the current run.
+    pub lost_reported: bool,
     /// What the current command reported, for the session to print after it.
     pub reports: Vec<Report>,
     /// When the session started, for `cpu`.
@@ -138,7 +140,8 @@ impl Default for Simulation {
             fixes: Vec::new(),
             computes: IndexMap::new(),
             pair: None,
-            lost_policy: run::LostPolicy::Ignore,
+            lost_policy: run::LostPolicy::Default,
+            lost_reported: false,
             reports: Vec::new(),
             started: Instant::now(),
         }

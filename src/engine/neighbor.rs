@@ -387,6 +387,37 @@ mod tests {
     use crate::engine::domain::Boundary;
     use crate::engine::particles::NewParticle;
 
+    /// A position that turned NaN or infinite is caught by the per-step check, in the
+    /// displacement test and between allowed builds alike (the run loop then stops naming
+    /// the particle and the step).
+    #[test]
+    fn the_check_reports_non_finite_positions() {
+        let mut p = Particles::default();
+        for k in 0..3 {
+            p.push(NewParticle {
+                id: k + 1,
+                kind: 1,
+                x: Vec3::new(k as f64 * 0.01, 0.0, 0.0),
+                radius: 0.001,
+                density: 2500.0,
+            });
+        }
+        for delay in [0, 10] {
+            let settings = NeighborSettings {
+                delay,
+                ..NeighborSettings::default()
+            };
+            let mut state = NeighborState::default();
+            state.built(&p);
+            let mut q = p.clone();
+            q.x[1].y = f64::NAN;
+            assert_eq!(state.check(&settings, &q), Check::NotFinite(1));
+            q.x[1].y = 0.0;
+            q.x[2].z = f64::INFINITY;
+            assert_eq!(state.check(&settings, &q), Check::NotFinite(2));
+        }
+    }
+
     /// A deterministic pseudo-random sequence in [0, 1) (xorshift), for test layouts.
     fn uniform(state: &mut u64) -> f64 {
         *state ^= *state << 13;

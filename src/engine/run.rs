@@ -56,17 +56,20 @@ pub trait RunOutput {
     fn message(&mut self, message: &Message);
 }
 
-/// What LIGGGHTS lost particles do (`thermo_modify lost`). The default is `Ignore`, as in
-/// LIGGGHTS 3.8 (observed: a particle leaving through a fixed face is dropped without a
-/// message; the manual's "error" default is LAMMPS's).
+/// What LIGGGHTS lost particles do (`thermo_modify lost`). LIGGGHTS 3.8 drops them without
+/// a message by default (observed; the manual's "error" default is LAMMPS's); wetdem drops
+/// them too, as the physics must match, but says so once per run ([`LostPolicy::Default`])
+/// unless the deck asks for `thermo_modify lost ignore`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LostPolicy {
     /// Stop the run with an error naming the first particle, its position and the step.
     Error,
     /// Remove them with a warning naming the first particle, its position and the step.
     Warn,
-    /// Remove them silently (the default).
+    /// Remove them silently (`thermo_modify lost ignore`).
     Ignore,
+    /// No `thermo_modify lost`: remove them, with a warning at the first loss of each run.
+    Default,
 }
 
 /// `run N` options.
@@ -125,6 +128,7 @@ impl Simulation {
         self.run_first_step = self.step;
         self.run_last_step = self.step + options.steps as i64;
         self.in_run = true;
+        self.lost_reported = false;
         let result = self.run_inner(options, out, vars, &mut timings);
         self.in_run = false;
         timings.total = started.elapsed();
@@ -380,7 +384,13 @@ impl Simulation {
                         .hint("enlarge the box, add walls, or set 'thermo_modify lost ignore'"))
                 }
                 LostPolicy::Warn => out.warn(Diagnostic::warning(message)),
-                LostPolicy::Ignore => {}
+                LostPolicy::Default if !self.lost_reported => {
+                    self.lost_reported = true;
+                    out.warn(Diagnostic::warning(message).hint(
+                        "later losses in this run are not reported; 'thermo_modify lost warn' reports each, 'lost ignore' none, 'lost error' stops the run",
+                    ));
+                }
+                LostPolicy::Default | LostPolicy::Ignore => {}
             }
             let keep: Vec<bool> = (0..p.len()).map(|i| !lost.contains(&i)).collect();
             self.remove_particles(&keep);
