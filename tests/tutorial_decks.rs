@@ -92,14 +92,19 @@ mod beds {
     }
 
     /// Runs the deck unmodified with wetdem in a fresh folder and summarises the bed.
-    fn run_wetdem(folder: &str, deck: &str) -> HashMap<String, f64> {
+    /// With `seed`, the deck's insertion seeds (32452843, 32452867, as scripts/tutorial-bed
+    /// replaces them) are replaced by it.
+    fn run_wetdem(folder: &str, deck: &str, seed: Option<&str>) -> HashMap<String, f64> {
         let dir = tempfile::tempdir().unwrap();
         let file = deck_file(deck);
-        std::fs::copy(
-            Path::new(EXAMPLES).join(folder).join(file),
-            dir.path().join(file),
-        )
-        .expect("liggghts-doc is installed (scripts/setup)");
+        let mut text = std::fs::read_to_string(Path::new(EXAMPLES).join(folder).join(file))
+            .expect("liggghts-doc is installed (scripts/setup)");
+        if let Some(seed) = seed {
+            for s in ["32452843", "32452867"] {
+                text = text.replace(&format!("seed {s}"), &format!("seed {seed}"));
+            }
+        }
+        std::fs::write(dir.path().join(file), text).unwrap();
         std::fs::create_dir(dir.path().join("post")).unwrap();
         let out = Command::new(env!("CARGO_BIN_EXE_wetdem"))
             .args(["-in", file])
@@ -169,30 +174,56 @@ mod beds {
             "jammed growth phase: LIGGGHTS's kinetic energy keeps rising after step 31000, wetdem's decays",
         ),
         (
-            "in.noCohesion",
-            "height",
-            "wetdem's bed is 2-4 % lower than all three LIGGGHTS seeds (same sign on noHysteresis): suspected systematic difference",
-        ),
-        (
-            "in.noCohesion",
-            "phi",
-            "wetdem's bed is 2-4 % denser than all three LIGGGHTS seeds (same sign on noHysteresis): suspected systematic difference",
-        ),
-        (
             "heatTransfer_1/in.heatGran",
             "ke_10000",
             "late settling: the kinetic energy fluctuates by factors of 2-3 from one thousand steps to the next (wetdem/LIGGGHTS 0.75 at step 8000, 2.1 at 10000, 0.58 at 16000); the three LIGGGHTS seeds happen to agree at 10000 (5.2-5.7e-4 J), which underestimates the scatter",
         ),
     ];
 
+    /// The decks whose single run scatters more than LIGGGHTS's three seeds do among
+    /// themselves: wetdem runs them with the same three seeds, and the mean of each quantity
+    /// (on its comparison scale) is compared with the mean of LIGGGHTS's three.
+    /// (noCohesion: wetdem's deck-seed bed is 2.5 % below LIGGGHTS's lowest, its other two
+    /// seeds fall inside LIGGGHTS's range.)
+    const SEEDED: &[&str] = &["in.noCohesion"];
+
+    const SEEDS: [&str; 3] = [
+        "liggghts.txt",
+        "liggghts-49979687.txt",
+        "liggghts-67867967.txt",
+    ];
+
+    /// The mean of each quantity over runs, on its comparison scale, mapped back.
+    fn mean_of(runs: &[HashMap<String, f64>]) -> HashMap<String, f64> {
+        runs[0]
+            .keys()
+            .filter(|k| runs.iter().all(|r| r.contains_key(*k)))
+            .map(|k| {
+                let m = runs.iter().map(|r| measure(k, r[k])).sum::<f64>() / runs.len() as f64;
+                let value = if k.starts_with("ke_") {
+                    10f64.powf(m)
+                } else if k == "atoms" || k == "frame" {
+                    m
+                } else {
+                    m.exp()
+                };
+                (k.clone(), value)
+            })
+            .collect()
+    }
+
     fn compare(folder: &str, deck: &str) {
-        let ours = run_wetdem(folder, deck);
-        let seeds = [
-            reference(deck, "liggghts.txt"),
-            reference(deck, "liggghts-49979687.txt"),
-            reference(deck, "liggghts-67867967.txt"),
-        ];
-        let theirs = &seeds[0];
+        let seeds = SEEDS.map(|file| reference(deck, file));
+        let (ours, theirs) = if SEEDED.contains(&deck) {
+            let runs: Vec<_> = [None, Some("49979687"), Some("67867967")]
+                .into_iter()
+                .map(|seed| run_wetdem(folder, deck, seed))
+                .collect();
+            (mean_of(&runs), mean_of(&seeds))
+        } else {
+            (run_wetdem(folder, deck, None), seeds[0].clone())
+        };
+        let theirs = &theirs;
         let mut failures = Vec::new();
         for (key, &value) in theirs {
             if key == "frame" {
