@@ -13,30 +13,25 @@ mod common;
 /// `floor` K that shears at 0.3 m/s (so that bridges break and pass liquid on); the particles start at 325 K and evaporate with `fix_args` at 330 K.
 /// `lattice` fills the lower 13 mm of the box with an sc lattice (600 particles); thermo
 /// every `every` steps with the ledger (`liq`, `evap`, `sup`, `imb`) and the content range.
+/// The pair style comes before surfaceLiquidContentInitial, as in many LIGGGHTS decks: the
+/// evaporation fix then fills the contents the pair style created without it.
 fn bed(fix_args: &str, floor: f64, steps: u64, every: u64) -> String {
+    let header = common::GranularBox {
+        boundary: "p p f",
+        block: "0 0.022 0 0.022 0 0.04",
+        skin: 0.0005,
+        friction: 0.3,
+        pair: "gran model hertz tangential history cohesion easo/capillary/viscous",
+        ..common::SMALL_BOX
+    }
+    .deck();
     format!(
-        "atom_style granular
-atom_modify map array
-boundary p p f
-newton off
-communicate single vel yes
-units si
-region reg block 0 0.022 0 0.022 0 0.04 units box
-create_box 1 reg
-neighbor 0.0005 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
-fix lb1 all property/global surfaceLiquidContentInitial scalar 0.01
+        "{header}fix lb1 all property/global surfaceLiquidContentInitial scalar 0.01
 fix lb2 all property/global surfaceTension scalar 0.072
 fix lb3 all property/global fluidViscosity scalar 0.001
 fix lb4 all property/global contactAngle peratomtype 30
 fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
 fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
-pair_style gran model hertz tangential history cohesion easo/capillary/viscous
-pair_coeff * *
 timestep 1.0e-5
 fix k all property/global thermalConductivity peratomtype 10.
 fix c all property/global thermalCapacity peratomtype 100.
@@ -126,22 +121,14 @@ fn transport_no_keeps_every_film_where_it_is() {
 /// their solid plus liquid volume, r_s (1 + c/100)^(1/3), after their first step.
 #[test]
 fn inserted_particles_bring_their_liquid_into_the_ledger() {
-    let deck = "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.02 0.02 -0.02 0.02 0 0.04 units box
-create_box 1 reg
-neighbor 0.0005 bin
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.0e-5
+    let header = common::GranularBox {
+        block: "-0.02 0.02 -0.02 0.02 0 0.04",
+        skin: 0.0005,
+        friction: 0.3,
+        ..common::SMALL_BOX
+    }
+    .deck();
+    let deck = header + "timestep 1.0e-5
 fix k all property/global thermalConductivity peratomtype 10.
 fix c all property/global thermalCapacity peratomtype 100.
 fix e1 all property/global latentHeat peratomtype 2.257e6
@@ -167,7 +154,7 @@ run 1
 thermo 1
 run 2
 ";
-    let t = run(deck);
+    let t = run(&deck);
     let v = 4.0 / 3.0 * std::f64::consts::PI * 1e-9;
     close(t.last("Atoms"), 50.0, 0.0);
     close(t.last("sup"), 50.0 * 1000.0 * v * 0.2, 1e-13);

@@ -53,22 +53,7 @@ struct Single {
 impl Single {
     fn deck(&self) -> String {
         format!(
-            "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.02 0.02 -0.02 0.02 -0.02 0.02 units box
-create_box 1 reg
-neighbor 0.002 bin
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep {dt:e}
+            "{box}timestep {dt:e}
 fix k all property/global thermalConductivity peratomtype 1.
 fix c all property/global thermalCapacity peratomtype {cp:e}
 fix e1 all property/global latentHeat peratomtype {L:e}
@@ -92,6 +77,7 @@ thermo_modify format float %.17g
 thermo {every}
 run {steps}
 ",
+            box = common::SMALL_BOX.deck(),
             dt = self.dt,
             cp = self.cp,
             content = self.content,
@@ -377,23 +363,13 @@ fn gunn_drying_time_converges_to_an_independent_integration() {
 /// droplet_solid material (a spray droplet: a 0.1 mm solid core carrying its liquid), both
 /// at rest without an integrator; `cp` is the thermal capacity of both, `body` the rest.
 fn two_materials(cp: f64, args: &str, body: &str) -> String {
+    let header = common::GranularBox {
+        ntypes: 2,
+        ..common::SMALL_BOX
+    }
+    .deck();
     format!(
-        "atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-region reg block -0.02 0.02 -0.02 0.02 -0.02 0.02 units box
-create_box 2 reg
-neighbor 0.002 bin
-fix m1 all property/global youngsModulus peratomtype 5.e6 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-fix k all property/global thermalConductivity peratomtype 1. 1.
+        "{header}fix k all property/global thermalConductivity peratomtype 1. 1.
 fix c all property/global thermalCapacity peratomtype {cp:e} {cp:e}
 fix e1 all property/global latentHeat peratomtype {L:e} {L:e}
 fix e2 all property/global tempEvaporate peratomtype {T_EVAP} {T_EVAP}

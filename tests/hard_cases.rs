@@ -23,25 +23,18 @@ fn run_case(name: &str, deck: &str) -> common::Run {
 /// A granular box (SI, one material: Y, nu, e, mu 0.5), hertz with tangential history,
 /// `neighbor SKIN bin`, `neigh_modify delay 0`.
 fn header(boundary: &str, block: &str, youngs: f64, e: f64, skin: f64) -> String {
-    format!(
-        "atom_style granular
-atom_modify map array
-boundary {boundary}
-newton off
-communicate single vel yes
-units si
-region reg block {block} units box
-create_box 1 reg
-neighbor {skin} bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype {youngs:e}
-fix m2 all property/global poissonsRatio peratomtype 0.3
-fix m3 all property/global coefficientRestitution peratomtypepair 1 {e}
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-"
-    )
+    common::GranularBox {
+        boundary,
+        block,
+        ntypes: 1,
+        skin,
+        youngs,
+        poisson: 0.3,
+        restitution: e,
+        friction: 0.5,
+        pair: "gran model hertz tangential history",
+    }
+    .deck()
 }
 
 /// The Hertz time of check/timestep/gran (src/engine/stability.rs) for a sphere of radius

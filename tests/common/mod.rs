@@ -83,3 +83,70 @@ pair_style gran model hertz tangential history
 pair_coeff * *
 timestep 1.0e-5
 ";
+
+/// The start of a granular test deck: SI units, `atom_style granular`, the box `block`
+/// (six numbers) with `boundary`, `ntypes` atom types, `neighbor SKIN bin` and
+/// `neigh_modify delay 0`, and the four material properties every granular deck needs,
+/// the same for every type pair (Young's modulus, Poisson ratio, restitution, friction),
+/// then `pair_style gran model hertz tangential history` with `pair_coeff * *` unless
+/// `pair` names another model line.
+pub struct GranularBox<'a> {
+    pub boundary: &'a str,
+    pub block: &'a str,
+    pub ntypes: usize,
+    pub skin: f64,
+    pub youngs: f64,
+    pub poisson: f64,
+    pub restitution: f64,
+    pub friction: f64,
+    pub pair: &'a str,
+}
+
+impl GranularBox<'_> {
+    pub fn deck(&self) -> String {
+        let n = self.ntypes;
+        let per_type = |v: f64| format!(" {v:e}").repeat(n);
+        let per_pair = |v: f64| format!(" {n}{}", format!(" {v}").repeat(n * n));
+        format!(
+            "atom_style granular
+atom_modify map array
+boundary {}
+newton off
+communicate single vel yes
+units si
+region reg block {} units box
+create_box {n} reg
+neighbor {} bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype{}
+fix m2 all property/global poissonsRatio peratomtype{}
+fix m3 all property/global coefficientRestitution peratomtypepair{}
+fix m4 all property/global coefficientFriction peratomtypepair{}
+pair_style {}
+pair_coeff * *
+",
+            self.boundary,
+            self.block,
+            self.skin,
+            per_type(self.youngs),
+            per_type(self.poisson),
+            per_pair(self.restitution),
+            per_pair(self.friction),
+            self.pair,
+        )
+    }
+}
+
+/// A 40 mm box centred on the origin (f f f), one material: Y 5e6, nu 0.45, e 0.5, mu 0.5,
+/// hertz with tangential history, skin 2 mm.
+pub const SMALL_BOX: GranularBox = GranularBox {
+    boundary: "f f f",
+    block: "-0.02 0.02 -0.02 0.02 -0.02 0.02",
+    ntypes: 1,
+    skin: 0.002,
+    youngs: 5e6,
+    poisson: 0.45,
+    restitution: 0.5,
+    friction: 0.5,
+    pair: "gran model hertz tangential history",
+};

@@ -134,7 +134,29 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
         .global_properties
         .scalar(INITIAL_CONTENT, "fix liquidtransport/evaporation")
         .ok();
+    let existed = sim.particles.properties.get(LIQUID_CONTENT).is_some();
     LiquidTransport::create_columns(&mut sim.particles, initial.unwrap_or(0.0));
+    if let (true, Some(c0)) = (existed, initial) {
+        // A liquid-bridge pair style defined before surfaceLiquidContentInitial created the
+        // column without it; its implicit transport fix (replaced below) would have filled
+        // it at the first run.
+        let column = sim
+            .particles
+            .properties
+            .get_mut(LIQUID_CONTENT)
+            .expect("created");
+        if column.defaults != [c0] {
+            if column.values.iter().any(|&c| c != 0.0) {
+                sim.reports
+                    .push(Report::Warning(Diagnostic::warning(format!(
+                        "surfaceLiquidContent values set before {INITIAL_CONTENT} was known are \
+                     replaced by {INITIAL_CONTENT} = {c0}"
+                    ))));
+            }
+            column.values.fill(c0);
+            column.defaults.fill(c0);
+        }
+    }
     sim.particles.add_property(EVAPORATED, 1, 0.0);
     sim.fixes
         .retain(|f| !(f.id() == TRANSFER_FIX_ID && f.style() == "transportequation/scalar"));
