@@ -345,6 +345,9 @@ impl LiquidEvaporation {
 
     /// Marks the droplets without liquid for deletion and books their solid volume.
     fn mark_dry_droplets(&mut self, p: &Particles, films: &Films) {
+        if !self.droplet.contains(&true) {
+            return;
+        }
         for i in 0..p.len() {
             let t = p.kind[i] as usize - 1;
             if self.droplet[t] && films.content[i] <= 0.0 && !self.doomed.contains(&i) {
@@ -457,7 +460,7 @@ impl Fix for LiquidEvaporation {
             ctx.warnings
                 .push(self.negative_warning(p, &negative, ctx.step));
         }
-        if let Some(pairs) = ctx.pairs.filter(|_| self.droplet.iter().any(|&d| d)) {
+        if let Some(pairs) = ctx.pairs.filter(|_| self.droplet.contains(&true)) {
             droplets::spray_transfer(p, pairs, ctx.domain, &self.droplet, &mut films);
         }
         let trouble = self.evaporate(ctx, &mut films, &solids);
