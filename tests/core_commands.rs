@@ -163,6 +163,27 @@ run 0
     );
 }
 
+/// `fix property/atom ... none` (the ParScale tutorials' form) reserves the property without
+/// defaults: LIGGGHTS leaves the memory uninitialised, wetdem starts every value at 0
+/// (exactly: nothing else writes them) until `set` gives one.
+#[test]
+fn property_atom_default_none_starts_at_zero() {
+    let text = format!(
+        "{HERTZ_BOX}create_atoms 1 single 0 0 0.05 units box
+create_atoms 1 single 0 0.02 0.05 units box
+fix heatAv all property/atom heatAv scalar no yes no none
+fix pair all property/atom pair vector no yes no none 0
+set atom 2 property/atom heatAv 5
+compute s all reduce sum f_heatAv f_pair[1] f_pair[2]
+thermo_style custom step c_s[1] c_s[2] c_s[3]
+run 0
+"
+    );
+    let r = common::deck(&text, &[]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert_eq!(last_row(&r.stdout)[1..], [5.0, 0.0, 0.0]);
+}
+
 /// A bead hitting a frozen bead head-on at 1 m/s (hertz, e = 0.5) leaves at 0.49998812 m/s in
 /// LIGGGHTS 3.8 (the frozen partner counts as infinitely heavy, m* = m). With m* = m/2 it
 /// would leave at about 0.6 m/s. Tolerance 1e-6: the run is the same arithmetic as
@@ -198,15 +219,35 @@ run 5000
 /// bit, so only a rounding at the 6th digit may differ) or 1e-12 absolute.
 #[test]
 fn pair_gran_local_matches_liggghts_through_dump_local() {
+    assert_dump_local_matches("pair_gran_local", "in.pgl", "dump.pgl", "liggghts.dump.pgl");
+}
+
+/// tests/regression/pair_gran_local_heat: three beads at 400, 300 and 350 K, two contacts,
+/// `fix heat/gran/conduction`, and `id delta heatFlux contactArea contactPoint` (LIGGGHTS
+/// writes heatFlux last): the heat flow h_c (T_j - T_i) into i per contact, e.g. -0.553449 W
+/// for beads 1-2 (h_c = 2k sqrt(A) = 10 sqrt(3.06305e-7) W/K, ΔT = -100 K). Same tolerances.
+#[test]
+fn pair_gran_local_heat_flux_matches_liggghts() {
+    assert_dump_local_matches(
+        "pair_gran_local_heat",
+        "in.hf",
+        "dump.local",
+        "liggghts.dump.local",
+    );
+}
+
+/// Runs tests/regression/CASE/DECK and compares its dump local OURS with LIGGGHTS's THEIRS
+/// (see [`pair_gran_local_matches_liggghts_through_dump_local`] for the tolerances).
+fn assert_dump_local_matches(case: &str, deck: &str, ours: &str, theirs: &str) {
     let root = env!("CARGO_MANIFEST_DIR");
-    let case = format!("{root}/tests/regression/pair_gran_local");
-    let deck = std::fs::read_to_string(format!("{case}/in.pgl")).unwrap();
+    let case = format!("{root}/tests/regression/{case}");
+    let text = std::fs::read_to_string(format!("{case}/{deck}")).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.pgl"), &deck).unwrap();
-    let r = common::run_at(dir.path(), &["-in", "in.pgl", "-log", "none"], None);
+    std::fs::write(dir.path().join(deck), &text).unwrap();
+    let r = common::run_at(dir.path(), &["-in", deck, "-log", "none"], None);
     assert_eq!(r.status, 0, "{}", r.stderr);
-    let ours = std::fs::read_to_string(dir.path().join("dump.pgl")).unwrap();
-    let theirs = std::fs::read_to_string(format!("{case}/liggghts.dump.pgl")).unwrap();
+    let ours = std::fs::read_to_string(dir.path().join(ours)).unwrap();
+    let theirs = std::fs::read_to_string(format!("{case}/{theirs}")).unwrap();
     assert_eq!(ours.lines().count(), theirs.lines().count(), "{ours}");
     for (a, b) in ours.lines().zip(theirs.lines()) {
         if b.starts_with("ITEM") || !b.contains(' ') {

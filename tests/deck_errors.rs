@@ -350,3 +350,45 @@ fn velocity_set_with_too_few_values_is_an_error_not_a_crash() {
         run.stderr
     );
 }
+
+/// `compute pair/gran/local heatFlux` reads the heat flows of a conduction fix: without one
+/// the keyword is refused where it stands (LIGGGHTS refuses it at the run's set-up).
+#[test]
+fn a_heat_flux_column_without_a_heat_fix_is_located() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let text = std::fs::read_to_string(format!(
+        "{root}/tests/regression/pair_gran_local_heat/in.hf"
+    ))
+    .unwrap();
+    let text: String = text
+        .lines()
+        .filter(|l| !l.starts_with("fix ht") && !l.contains("property/atom Temp"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let line = 1 + text
+        .lines()
+        .position(|l| l.starts_with("compute hf"))
+        .unwrap();
+    let column = 1 + text
+        .lines()
+        .nth(line - 1)
+        .unwrap()
+        .find("heatFlux")
+        .unwrap();
+    let run = deck(&text, &[]);
+    assert_eq!(run.status, 1);
+    // The deck's beads overlap by 10 %, so a warning precedes the error.
+    assert!(
+        run.stderr.contains(&format!(
+            "\nin.deck:{line}:{column}: error: compute pair/gran/local heatFlux needs"
+        )),
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr
+            .contains("define 'fix ID group heat/gran/conduction"),
+        "{}",
+        run.stderr
+    );
+}

@@ -17,11 +17,19 @@
 //! | `contactArea`      | 1      | `π a²`, `a² = (r² - (R_i-R_j)²)((R_i+R_j)² - r²) / (4r²)` |
 //! | `delta`            | 1      | overlap `R_i + R_j - r` (m)                               |
 //! | `contactPoint`     | 3      | `x_i - (R_i / (R_i + R_j)) (x_i - x_j)` (m)               |
+//! | `heatFlux`         | 1      | conductive heat flow into i, `h_c (T_j - T_i)` (W)        |
 //!
 //! `a` is the radius of the circle where the two spheres' surfaces intersect, `contactPoint`
 //! divides the centre line in the ratio of the radii (both checked against LIGGGHTS's
 //! output). Without keywords: pos, vel, id, force, torque, history, contactArea (25 values
 //! with tangential history), as in LIGGGHTS.
+//!
+//! `heatFlux` is the flow `fix heat/gran/conduction` computes for the contact
+//! ([`crate::fixes::heat::conduction`]) from the current temperatures, so its sign says
+//! which way the heat goes (negative: out of i); LIGGGHTS 3.8 puts it last, after
+//! `contactPoint` (checked on a three-particle deck, values to all 6 printed digits). It
+//! needs the heat fix: LIGGGHTS refuses it at the run's set-up, wetdem when the compute is
+//! defined (the fix must come first).
 //!
 //! Forces are evaluated at output time from the current positions and velocities with the
 //! histories read but not advanced, as LIGGGHTS does (and as the `run` set-up evaluates
@@ -35,10 +43,10 @@ use crate::deck::diagnostic::DeckResult;
 use crate::engine::Simulation;
 
 /// The expected form.
-pub const USAGE: &str = "compute ID group pair/gran/local [pos] [vel] [id] [force] [force_normal] [force_tangential] [torque] [history] [contactArea] [delta] [contactPoint]";
+pub const USAGE: &str = "compute ID group pair/gran/local [pos] [vel] [id] [force] [force_normal] [force_tangential] [torque] [history] [contactArea] [delta] [contactPoint] [heatFlux]";
 
 /// The keywords in output order.
-const KEYWORDS: [&str; 11] = [
+const KEYWORDS: [&str; 12] = [
     "pos",
     "vel",
     "id",
@@ -50,17 +58,19 @@ const KEYWORDS: [&str; 11] = [
     "contactArea",
     "delta",
     "contactPoint",
+    "heatFlux",
 ];
 
-/// What LIGGGHTS documents and wetdem does not compute yet.
-const NOT_YET: [&str; 2] = ["heatFlux", "ms_id"];
+/// What LIGGGHTS documents and wetdem does not compute: multisphere clump IDs (there are no
+/// multisphere bodies in wetdem).
+const NOT_YET: [&str; 1] = ["ms_id"];
 
 /// Pair contact data.
 pub struct PairGranLocal {
     id: String,
     group_bit: u32,
     /// Which of [`KEYWORDS`] are output.
-    on: [bool; 11],
+    on: [bool; 12],
 }
 
 /// Parses the keywords.
@@ -71,12 +81,17 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
             .error("compute pair/gran/local needs a granular pair style")
             .hint("define 'pair_style gran ...' first"));
     }
-    let mut on = [false; 11];
+    let mut on = [false; 12];
     for (i, word) in a.words.iter().enumerate() {
         if let Some(name) = NOT_YET.iter().find(|&&n| n == word.as_str()) {
             return Err(word.error(format!("not supported yet: compute pair/gran/local {name}")));
         }
         let keyword = a.choice(i, "compute pair/gran/local keyword", &KEYWORDS)?;
+        if keyword == "heatFlux" && !sim.fixes.iter().any(|f| f.style().starts_with("heat/gran")) {
+            return Err(word
+                .error("compute pair/gran/local heatFlux needs the heat flows of a fix heat/gran/conduction")
+                .hint("define 'fix ID group heat/gran/conduction ...' before this compute"));
+        }
         on[KEYWORDS.iter().position(|&k| k == keyword).unwrap_or(0)] = true;
     }
     if a.is_empty() {
@@ -100,8 +115,9 @@ pub fn new(sim: &Simulation, h: &ComputeHeader, a: Args) -> DeckResult<Box<dyn C
 }
 
 impl PairGranLocal {
-    /// The values of one contact, in column order.
-    fn row(&self, sim: &Simulation, c: &PairContact, out: &mut Vec<f64>) {
+    /// The values of one contact, in column order; None if a requested value cannot be
+    /// computed now (`heatFlux` after its fix was removed).
+    fn row(&self, sim: &Simulation, c: &PairContact, out: &mut Vec<f64>) -> Option<()> {
         let p = &sim.particles;
         let (i, j) = (c.i, c.j);
         let xj = p.x[i] - c.delta;
@@ -131,10 +147,19 @@ impl PairGranLocal {
                     out.push(std::f64::consts::PI * a2);
                 }
                 "delta" => out.push(ri + rj - r),
-                _ => out.extend((p.x[i] - c.delta * (ri / (ri + rj))).iter()),
+                "contactPoint" => out.extend((p.x[i] - c.delta * (ri / (ri + rj))).iter()),
+                _ => out.push(heat_flow(sim, c)?),
             }
         }
+        Some(())
     }
+}
+
+/// The heat flow into i through contact `c`, from the first fix that conducts heat.
+fn heat_flow(sim: &Simulation, c: &PairContact) -> Option<f64> {
+    sim.fixes
+        .iter()
+        .find_map(|f| f.contact_heat_flow(&sim.particles, c.i, c.j, &c.delta))
 }
 
 impl Compute for PairGranLocal {
@@ -152,7 +177,7 @@ impl Compute for PairGranLocal {
             .as_ref()
             .and_then(|s| s.field.as_ref())
             .map_or(0, |f| f.history_len());
-        let widths = [6, 6, 3, 3, 3, 3, 3, history, 1, 1, 3];
+        let widths = [6, 6, 3, 3, 3, 3, 3, history, 1, 1, 3, 1];
         Some(
             (0..KEYWORDS.len())
                 .filter(|&k| self.on[k])
@@ -172,7 +197,7 @@ impl Compute for PairGranLocal {
         let mut out = Vec::new();
         for c in field.pair_contacts(p, list, domain, sim.dt) {
             if p.mask[c.i] & p.mask[c.j] & self.group_bit != 0 {
-                self.row(sim, &c, &mut out);
+                self.row(sim, &c, &mut out)?;
             }
         }
         Some(out)

@@ -206,6 +206,20 @@ pub trait Fix: Send {
         None
     }
 
+    /// The heat flow into particle i (W) through its contact with j (separation
+    /// `delta = x_i - x_j`, m) if this fix conducts heat between particles (0 when they do
+    /// not touch or are outside its group); None for fixes that do not, or before the
+    /// fix has read its material properties (`compute pair/gran/local heatFlux`).
+    fn contact_heat_flow(
+        &self,
+        _particles: &Particles,
+        _i: usize,
+        _j: usize,
+        _delta: &crate::engine::particles::Vec3,
+    ) -> Option<f64> {
+        None
+    }
+
     /// A named global value of the fix (thermo's `ID.NAME`, e.g. the evaporation fix's
     /// `total_deleted_solid_2`), if it has one by that name.
     fn named_value(&self, _particles: &Particles, _name: &str) -> Option<f64> {

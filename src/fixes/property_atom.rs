@@ -3,6 +3,9 @@
 //! [`crate::engine::particles::Properties`]) with one value per particle (`scalar`, exactly
 //! one default) or as many as defaults are given (`vector`). Every particle, present or
 //! inserted later, starts with the defaults; `set ... property/atom NAME V` changes them.
+//! A first default `none` (the ParScale tutorial decks write `scalar no yes no none`) gives
+//! no defaults: LIGGGHTS 3.8 then leaves the values uninitialised (a deck read 6.9e-310),
+//! wetdem sets them to 0, as many as words were given.
 //! The group is ignored: the property exists for all particles, as the manual says.
 //!
 //! RESTART, GHOST and REVERSE (`yes`/`no`) are checked and have no further effect: wetdem
@@ -20,7 +23,7 @@ use crate::engine::Simulation;
 
 /// The expected form.
 pub const USAGE: &str =
-    "fix ID group property/atom NAME scalar|vector yes|no yes|no yes|no DEFAULT...";
+    "fix ID group property/atom NAME scalar|vector yes|no yes|no yes|no DEFAULT...|none";
 
 /// The fix owning a per-particle property.
 pub struct PropertyAtom {
@@ -45,9 +48,13 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
     } else {
         a.expect_count(6, usize::MAX)?;
     }
-    let defaults = (5..a.len())
-        .map(|i| a.f64(i, "default value"))
-        .collect::<DeckResult<Vec<f64>>>()?;
+    let defaults = if a.text(5, "default value")? == "none" {
+        vec![0.0; a.len() - 5]
+    } else {
+        (5..a.len())
+            .map(|i| a.f64(i, "default value"))
+            .collect::<DeckResult<Vec<f64>>>()?
+    };
     if sim.particles.properties.get(&name).is_some() {
         return Err(a.words[0].error(format!("a per-particle property '{name}' exists already")));
     }

@@ -33,7 +33,7 @@ use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::global_properties::{GlobalProperty, GlobalValue};
-use crate::engine::particles::Particles;
+use crate::engine::particles::{Particles, Vec3};
 use crate::engine::Simulation;
 use crate::fixes::FixHeader;
 
@@ -185,6 +185,43 @@ fn values<'p>(p: &'p Particles, name: &str) -> &'p [f64] {
 }
 
 impl HeatGran {
+    /// The heat flow `Q = h_c (T_j - T_i)` into i (W) of the pair (i, j) with separation
+    /// `del = x_i - x_j` (m) and its contact area (m²); None unless the pair touches
+    /// (`r² < (R_i+R_j)²`) and one of them is in the group (step 2 of the module
+    /// documentation).
+    fn pair_flow(
+        &self,
+        p: &Particles,
+        temp: &[f64],
+        i: usize,
+        j: usize,
+        del: &Vec3,
+    ) -> Option<(f64, f64)> {
+        if p.mask[i] & self.group_bit == 0 && p.mask[j] & self.group_bit == 0 {
+            return None;
+        }
+        let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
+        let (ri, rj) = (p.radius[i], p.radius[j]);
+        let radsum = ri + rj;
+        if rsq >= radsum * radsum {
+            return None;
+        }
+        let (ti, tj) = (p.kind[i] as usize - 1, p.kind[j] as usize - 1);
+        let mut r = rsq.sqrt();
+        if self.area_correction {
+            let overlap = (radsum - r) * self.overlap_ratio[ti * self.ntypes + tj];
+            r = radsum - overlap;
+        }
+        let area = conduction::pair_area(self.area, ri, rj, r);
+        let (ki, kj) = (self.conductivity[ti], self.conductivity[tj]);
+        let hc = if ki < PAIR_MIN_CONDUCTIVITY || kj < PAIR_MIN_CONDUCTIVITY {
+            0.0
+        } else {
+            conduction::transfer_coefficient(ki, kj, area)
+        };
+        Some(((temp[j] - temp[i]) * hc, area))
+    }
+
     /// The conduction pass over the pair list (step 2 of the module documentation).
     fn conduct(&self, ctx: &mut StepContext) {
         let Some(pairs) = ctx.pairs else { return };
@@ -205,30 +242,10 @@ impl HeatGran {
         for i in 0..pairs.owners() {
             for k in pairs.range_of(i) {
                 let j = pairs.partner(k);
-                if p.mask[i] & self.group_bit == 0 && p.mask[j] & self.group_bit == 0 {
-                    continue;
-                }
                 let del = pair_delta(ctx.domain, &p.x[i], &p.x[j]);
-                let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let radsum = ri + rj;
-                if rsq >= radsum * radsum {
+                let Some((q, area)) = self.pair_flow(p, temp, i, j, &del) else {
                     continue;
-                }
-                let (ti, tj) = (p.kind[i] as usize - 1, p.kind[j] as usize - 1);
-                let mut r = rsq.sqrt();
-                if self.area_correction {
-                    let overlap = (radsum - r) * self.overlap_ratio[ti * self.ntypes + tj];
-                    r = radsum - overlap;
-                }
-                let area = conduction::pair_area(self.area, ri, rj, r);
-                let (ki, kj) = (self.conductivity[ti], self.conductivity[tj]);
-                let hc = if ki < PAIR_MIN_CONDUCTIVITY || kj < PAIR_MIN_CONDUCTIVITY {
-                    0.0
-                } else {
-                    conduction::transfer_coefficient(ki, kj, area)
                 };
-                let q = (temp[j] - temp[i]) * hc;
                 flux[i] += q;
                 flux[j] -= q;
                 for (d, c) in [del.x, del.y, del.z].into_iter().enumerate() {
@@ -362,6 +379,14 @@ impl Fix for HeatGran {
 
     /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
     /// has read the capacities.
+    fn contact_heat_flow(&self, p: &Particles, i: usize, j: usize, delta: &Vec3) -> Option<f64> {
+        if self.conductivity.is_empty() {
+            return None;
+        }
+        let temp = &p.properties.get(TEMP)?.values;
+        Some(self.pair_flow(p, temp, i, j, delta).map_or(0.0, |(q, _)| q))
+    }
+
     fn scalar(&self, particles: &Particles) -> Option<f64> {
         if self.capacity.is_empty() {
             return None;
