@@ -8,7 +8,7 @@
 
 use super::cohesion::CohesionModel;
 use super::normal::NormalModel;
-use super::pair_list::PairList;
+use super::pair_list::{PairList, ParallelParts, ThreadSplit};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
 use super::spec::ModelSpec;
@@ -17,6 +17,7 @@ use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot, PairContact};
 use rayon::prelude::*;
+use std::ops::Range;
 
 /// Lists shorter than this run the serial loop: below it, spreading the work over threads
 /// costs more than it saves.
@@ -38,7 +39,7 @@ pub struct Step {
 /// where the minimum image is another image of j, `d_k = x_i,k - (x_j,k ± L_k)` (the ghost
 /// coordinate is `x_j + L` rounded first, as LAMMPS's border communication does); otherwise
 /// the plain difference (m).
-#[inline]
+#[inline(always)]
 pub fn pair_delta(domain: &Domain, xi: &Vec3, xj: &Vec3) -> Vec3 {
     let mut d = Vec3::new(xi.x - xj.x, xi.y - xj.y, xi.z - xj.z);
     if !(domain.periodic(0) || domain.periodic(1) || domain.periodic(2)) {
@@ -53,6 +54,166 @@ pub fn pair_delta(domain: &Domain, xi: &Vec3, xj: &Vec3) -> Vec3 {
         }
     }
     d
+}
+
+/// Partners of a row whose [`Geometry`] is computed together, before their contacts are
+/// evaluated: the square roots and divisions of a chunk are independent of each other (and
+/// the loops vectorise), instead of heading every contact's chain of dependent operations
+/// (dense bench deck, one thread: about 5 % less loop time, from few runs on a noisy machine).
+const ROW_CHUNK: usize = 16;
+
+/// The separation of a pair: `d = x_i - x_j` (m, see [`pair_delta`]), `rsq = d_x² + d_y² +
+/// d_z²` (m², summed in that order), `r = sqrt(rsq)` (m) and `rinv = 1 / r` (1/m). `r` and
+/// `rinv` are computed for every candidate, touching or not; a pair that does not interact
+/// never reads them.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Geometry {
+    /// `d = x_i - x_j` (m).
+    pub delta: Vec3,
+    /// `|d|²` (m²).
+    pub rsq: f64,
+    /// `|d|` (m).
+    pub r: f64,
+    /// `1 / |d|` (1/m).
+    pub rinv: f64,
+}
+
+impl Geometry {
+    /// The geometry of one separation `delta`.
+    #[inline(always)]
+    pub fn new(delta: Vec3) -> Self {
+        let rsq = delta.x * delta.x + delta.y * delta.y + delta.z * delta.z;
+        let r = rsq.sqrt();
+        Geometry {
+            delta,
+            rsq,
+            r,
+            rinv: 1.0 / r,
+        }
+    }
+}
+
+/// The particle columns the pair loop reads, each sliced to the number of particles, so
+/// that the compiler sees equal lengths: one bounds check of a partner index then covers
+/// every column (about 40 instructions per contact fewer than indexing the vectors).
+#[derive(Clone, Copy)]
+struct View<'a> {
+    x: &'a [Vec3],
+    v: &'a [Vec3],
+    omega: &'a [Vec3],
+    radius: &'a [f64],
+    mass: &'a [f64],
+    kind: &'a [u32],
+    mask: &'a [u32],
+}
+
+impl<'a> View<'a> {
+    /// The columns of `p`, read-only.
+    #[inline(always)]
+    fn new(p: &'a Particles) -> Self {
+        let n = p.len();
+        View {
+            x: &p.x[..n],
+            v: &p.v[..n],
+            omega: &p.omega[..n],
+            radius: &p.radius[..n],
+            mass: &p.mass[..n],
+            kind: &p.kind[..n],
+            mask: &p.mask[..n],
+        }
+    }
+
+    /// The read-only columns of `p` and its force and torque columns (same length).
+    #[inline(always)]
+    fn split(p: &'a mut Particles) -> (Self, &'a mut [Vec3], &'a mut [Vec3]) {
+        let n = p.len();
+        let Particles {
+            x,
+            v,
+            omega,
+            radius,
+            mass,
+            kind,
+            mask,
+            f,
+            torque,
+            ..
+        } = p;
+        let view = View {
+            x: &x[..n],
+            v: &v[..n],
+            omega: &omega[..n],
+            radius: &radius[..n],
+            mass: &mass[..n],
+            kind: &kind[..n],
+            mask: &mask[..n],
+        };
+        (view, &mut f[..n], &mut torque[..n])
+    }
+}
+
+/// Where a block of rows adds its force and torque contributions: in place into `f`,
+/// `torque` for the particles it keeps (all of them, or with a [`ThreadSplit`] those whose
+/// home block it is), the others appended to `later` in order.
+struct Sink<'a> {
+    f: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
+    home: Option<(&'a ThreadSplit, usize)>,
+    later: &'a mut Vec<(usize, Vec3, Vec3)>,
+}
+
+impl<'a> Sink<'a> {
+    /// A sink keeping every particle.
+    fn new(
+        f: &'a mut [Vec3],
+        torque: &'a mut [Vec3],
+        later: &'a mut Vec<(usize, Vec3, Vec3)>,
+    ) -> Self {
+        Sink {
+            f,
+            torque,
+            home: None,
+            later,
+        }
+    }
+
+    /// This sink keeping only the particles whose home is block t of `split`.
+    fn homed(self, split: &'a ThreadSplit, t: usize) -> Self {
+        Sink {
+            home: Some((split, t)),
+            ..self
+        }
+    }
+
+    /// Whether particle x's sums are kept here.
+    #[inline(always)]
+    fn in_place(&self, x: usize) -> bool {
+        self.home.is_none_or(|(split, t)| split.is_home(x, t))
+    }
+
+    /// The current sums of particle x.
+    #[inline(always)]
+    fn get(&self, x: usize) -> (Vec3, Vec3) {
+        (self.f[x], self.torque[x])
+    }
+
+    /// Replaces the sums of particle x.
+    #[inline(always)]
+    fn set(&mut self, x: usize, f: Vec3, torque: Vec3) {
+        self.f[x] = f;
+        self.torque[x] = torque;
+    }
+
+    /// Adds one contribution to particle x, in place or for later.
+    #[inline(always)]
+    fn add(&mut self, x: usize, f: Vec3, torque: Vec3) {
+        if self.in_place(x) {
+            self.f[x] += f;
+            self.torque[x] += torque;
+        } else {
+            self.later.push((x, f, torque));
+        }
+    }
 }
 
 /// One combination of sub-models. The history block of a contact is laid out
@@ -82,6 +243,11 @@ where
     R: RollingModel,
     C: CohesionModel,
 {
+    /// The number of history values per contact, known at compile time for the
+    /// combination (the history block's layout, see [`Kernel::split`]).
+    const HISTORY_LEN: usize =
+        N::HISTORY.len() + C::HISTORY.len() + T::HISTORY.len() + R::HISTORY.len();
+
     /// Composes the models for a simulation with `ntypes` atom types.
     pub fn new(
         spec: ModelSpec,
@@ -106,10 +272,11 @@ where
         }
     }
 
-    /// The pair loop on several threads, bitwise identical to the serial loop: every entry's
-    /// contact is evaluated independently (each owns its history slice), then each
-    /// particle sums its contributions in increasing entry order, the order in which the
-    /// serial loop adds them.
+    /// The pair loop on several threads, bitwise identical to the serial loop: the rows are
+    /// cut into one block per thread ([`ThreadSplit`]); each block runs [`Kernel::rows`] on
+    /// its own histories, adding in place to the particles whose home it is (block 0 into
+    /// the force arrays, the others into copies of them, copied back afterwards) and
+    /// keeping the rest in order, which is added once all blocks are done.
     fn compute_pairs_parallel(
         &self,
         p: &mut Particles,
@@ -117,51 +284,129 @@ where
         domain: &Domain,
         step: Step,
     ) {
-        let parts = pairs.parallel_parts();
-        let (owner, partners) = (parts.owner, parts.partners);
-        let h = parts.history_len;
-        let particles: &Particles = p;
-        let evaluate = |k: usize, hist: &mut [f64]| {
-            let (i, j) = (owner[k], partners[k]);
-            let delta = pair_delta(domain, &particles.x[i], &particles.x[j]);
-            let mut scratch = C::Scratch::default();
-            self.pair(particles, i, j, delta, hist, &mut scratch, step)
-        };
-        let forces = parts.forces;
-        if h > 0 {
-            parts
-                .history
-                .par_chunks_mut(h)
-                .enumerate()
-                .map(|(k, hist)| evaluate(k, hist))
-                .collect_into_vec(forces);
-        } else {
-            (0..owner.len())
-                .into_par_iter()
-                .map(|k| evaluate(k, &mut []))
-                .collect_into_vec(forces);
+        let threads = rayon::current_num_threads();
+        let ParallelParts {
+            offsets,
+            partners,
+            mut history,
+            history_len,
+            split,
+            buffers,
+        } = pairs.parallel_parts(threads);
+        assert_eq!(history_len, Self::HISTORY_LEN);
+        let (view, f, torque) = View::split(p);
+        let (first, others) = buffers.split_first_mut().expect("one buffer per block");
+        for b in others.iter_mut() {
+            b.forces.clear();
+            b.forces.extend_from_slice(f);
+            b.torques.clear();
+            b.torques.extend_from_slice(torque);
         }
-        let forces = &*forces;
-        let (offsets, incidence) = (parts.incidence_offsets, parts.incidence);
-        p.f.par_iter_mut()
-            .zip(p.torque.par_iter_mut())
-            .enumerate()
-            .for_each(|(a, (f, t))| {
-                for &e in &incidence[offsets[a]..offsets[a + 1]] {
-                    if let Some(acc) = &forces[e / 2] {
-                        if e % 2 == 0 {
-                            *f += acc.fi;
-                            *t += acc.ti;
-                        } else {
-                            *f += acc.fj;
-                            *t += acc.tj;
-                        }
-                    }
-                }
+        let mut jobs = Vec::with_capacity(split.threads());
+        first.later.clear();
+        jobs.push((0, Sink::new(f, torque, &mut first.later)));
+        for b in others.iter_mut() {
+            b.later.clear();
+            let t = jobs.len();
+            jobs.push((t, Sink::new(&mut b.forces, &mut b.torques, &mut b.later)));
+        }
+        let mut blocks = Vec::with_capacity(jobs.len());
+        for (t, sink) in jobs {
+            let rows = split.rows(t);
+            let len = (offsets[rows.end] - offsets[rows.start]) * history_len;
+            let (mine, rest) = std::mem::take(&mut history).split_at_mut(len);
+            history = rest;
+            blocks.push((t, rows, mine, sink.homed(split, t)));
+        }
+        blocks
+            .into_par_iter()
+            .for_each(|(_, rows, hist, mut sink)| {
+                let mut scratch = C::Scratch::default();
+                self.rows(
+                    &view,
+                    domain,
+                    offsets,
+                    partners,
+                    rows,
+                    hist,
+                    &mut scratch,
+                    step,
+                    &mut sink,
+                );
             });
+        let (_, f, torque) = View::split(p);
+        for (t, b) in others.iter().enumerate() {
+            for x in 0..f.len() {
+                if split.is_home(x, t + 1) {
+                    f[x] = b.forces[x];
+                    torque[x] = b.torques[x];
+                }
+            }
+        }
+        for b in others.iter() {
+            for &(x, df, dt) in &b.later {
+                f[x] += df;
+                torque[x] += dt;
+            }
+        }
     }
 
-    #[inline]
+    /// The contacts of the rows `rows` (their histories `history`, in entry order), each row
+    /// in chunks of [`ROW_CHUNK`] partners whose [`Geometry`] is computed first; every
+    /// contribution goes to `sink` in entry order.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn rows(
+        &self,
+        view: &View,
+        domain: &Domain,
+        offsets: &[usize],
+        partners: &[usize],
+        rows: Range<usize>,
+        history: &mut [f64],
+        scratch: &mut C::Scratch,
+        step: Step,
+        sink: &mut Sink,
+    ) {
+        // Entry k's history is the k-th chunk of HISTORY_LEN values (none if 0).
+        let mut histories = history.chunks_exact_mut(Self::HISTORY_LEN.max(1));
+        let mut geometry = [Geometry::default(); ROW_CHUNK];
+        for i in rows {
+            let row = &partners[offsets[i]..offsets[i + 1]];
+            if row.is_empty() {
+                continue;
+            }
+            // Particle i's sums stay in registers through its row when they are the sink's
+            // to keep: only this row adds to them meanwhile (its partners are other
+            // particles), so the additions and their order are the same as in place.
+            let owned = sink.in_place(i);
+            let (mut fi, mut ti) = sink.get(i);
+            for chunk in row.chunks(ROW_CHUNK) {
+                Self::row_geometry(&mut geometry, domain, view.x, i, chunk);
+                for (&j, geometry) in chunk.iter().zip(&geometry) {
+                    let hist: &mut [f64] = if Self::HISTORY_LEN == 0 {
+                        &mut []
+                    } else {
+                        histories.next().expect("one history per entry")
+                    };
+                    if let Some(acc) = self.evaluate(view, i, j, geometry, hist, scratch, step) {
+                        if owned {
+                            fi += acc.fi;
+                            ti += acc.ti;
+                        } else {
+                            sink.later.push((i, acc.fi, acc.ti));
+                        }
+                        sink.add(j, acc.fj, acc.tj);
+                    }
+                }
+            }
+            if owned {
+                sink.set(i, fi, ti);
+            }
+        }
+    }
+
+    #[inline(always)]
     fn split(history: &mut [f64]) -> (&mut [f64], &mut [f64], &mut [f64], &mut [f64]) {
         let (hn, rest) = history.split_at_mut(N::HISTORY.len());
         let (hc, rest) = rest.split_at_mut(C::HISTORY.len());
@@ -171,7 +416,7 @@ where
 
     /// Evaluates a touching contact whose record holds the surface-model data, in the order
     /// of doc 0: normal (then `F_i += Fn n`), cohesion, tangential, rolling.
-    #[inline]
+    #[inline(always)]
     pub fn touching(
         &self,
         c: &mut Contact,
@@ -191,7 +436,7 @@ where
     /// A contact within the interaction range but not touching: the `surfacesClose` hooks
     /// (normal, cohesion, tangential, rolling). Returns the forces if the cohesion model
     /// produced any.
-    #[inline]
+    #[inline(always)]
     pub fn close(
         &self,
         c: &mut Contact,
@@ -212,8 +457,8 @@ where
     /// styles compute interactions with frozen particles "as if the frozen particle has
     /// infinite mass"; LIGGGHTS 3.8 checked with a ball hitting a frozen one, which rebounds
     /// with the requested restitution coefficient).
-    #[inline]
-    fn effective_mass(&self, p: &Particles, i: usize, j: usize) -> f64 {
+    #[inline(always)]
+    fn effective_mass(&self, p: &View, i: usize, j: usize) -> f64 {
         let (mi, mj) = (p.mass[i], p.mass[j]);
         if p.mask[j] & self.frozen_bit != 0 {
             mi
@@ -224,22 +469,43 @@ where
         }
     }
 
-    /// One pair (i, j) with separation `delta = x_i - x_j` (see [`pair_delta`]): contact iff
+    /// One pair (i, j) with the separation `geometry` (see [`Geometry`]): contact iff
     /// `r² < (R_i+R_j)²` (strict, doc 1.4), near iff `r² < ((f² (R_i+R_j)) (R_i+R_j))` with
     /// the range factor f > 1. Returns the force/torque increments, `None` if none.
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn pair(
         &self,
         p: &Particles,
         i: usize,
         j: usize,
-        delta: Vec3,
+        geometry: &Geometry,
         history: &mut [f64],
         scratch: &mut C::Scratch,
         step: Step,
     ) -> Option<Forces> {
-        let rsq = delta.x * delta.x + delta.y * delta.y + delta.z * delta.z;
+        self.evaluate(&View::new(p), i, j, geometry, history, scratch, step)
+    }
+
+    /// [`Kernel::pair`] on the columns `p`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate(
+        &self,
+        p: &View,
+        i: usize,
+        j: usize,
+        geometry: &Geometry,
+        history: &mut [f64],
+        scratch: &mut C::Scratch,
+        step: Step,
+    ) -> Option<Forces> {
+        let Geometry {
+            delta,
+            rsq,
+            r,
+            rinv,
+        } = *geometry;
         let radi = p.radius[i];
         let radj = p.radius[j];
         let radsum = radi + radj;
@@ -250,8 +516,6 @@ where
                 return None;
             }
         }
-        let r = rsq.sqrt();
-        let rinv = 1.0 / r;
         let mi = p.mass[i];
         let mj = p.mass[j];
         let itype = p.kind[i] as usize - 1;
@@ -288,10 +552,35 @@ where
         }
     }
 
+    /// The geometries of particle i against the partners `js` (at most [`ROW_CHUNK`]) into
+    /// `out[..js.len()]`, in three passes so that the square roots and divisions of the
+    /// chunk are independent; `out` is reused from chunk to chunk (not cleared).
+    #[inline(always)]
+    fn row_geometry(
+        out: &mut [Geometry; ROW_CHUNK],
+        domain: &Domain,
+        x: &[Vec3],
+        i: usize,
+        js: &[usize],
+    ) {
+        for (g, &j) in out.iter_mut().zip(js) {
+            let d = pair_delta(domain, &x[i], &x[j]);
+            g.delta = d;
+            g.rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+        }
+        let n = js.len();
+        for g in &mut out[..n] {
+            g.r = g.rsq.sqrt();
+        }
+        for g in &mut out[..n] {
+            g.rinv = 1.0 / g.r;
+        }
+    }
+
     /// One particle against a primitive wall whose resolver gave `gap` and Δ = `to_wall`
     /// (doc 1.4): the record gets `δ_w = -gap`, `d = -Δ`, `R* = R_i`, `m* = m_i`, the wall
     /// velocity at the particle and the wall's material type.
-    #[inline]
+    #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub fn wall(
         &self,
@@ -411,34 +700,22 @@ where
         }
         let mut scratch = self.cohesion.begin(p);
         let (offsets, partners, history, h) = pairs.parts_mut();
-        // Entry k's history is the k-th chunk of h values (h = 0: none).
-        let mut histories = history.chunks_exact_mut(h.max(1));
-        for i in 0..offsets.len() - 1 {
-            let row = &partners[offsets[i]..offsets[i + 1]];
-            if row.is_empty() {
-                continue;
-            }
-            // Particle i's sums stay in registers through its row: only this row adds to
-            // them (its partners j > i get theirs in place), so the additions and their
-            // order are the same as adding into the arrays.
-            let (mut fi, mut ti) = (p.f[i], p.torque[i]);
-            for &j in row {
-                let hist: &mut [f64] = if h == 0 {
-                    &mut []
-                } else {
-                    histories.next().expect("one history per entry")
-                };
-                let delta = pair_delta(domain, &p.x[i], &p.x[j]);
-                if let Some(acc) = self.pair(p, i, j, delta, hist, &mut scratch, step) {
-                    fi += acc.fi;
-                    ti += acc.ti;
-                    p.f[j] += acc.fj;
-                    p.torque[j] += acc.tj;
-                }
-            }
-            p.f[i] = fi;
-            p.torque[i] = ti;
-        }
+        assert_eq!(h, Self::HISTORY_LEN);
+        let (view, f, torque) = View::split(p);
+        let mut later = Vec::new();
+        let mut sink = Sink::new(f, torque, &mut later);
+        let rows = 0..offsets.len() - 1;
+        self.rows(
+            &view,
+            domain,
+            offsets,
+            partners,
+            rows,
+            history,
+            &mut scratch,
+            step,
+            &mut sink,
+        );
         self.cohesion.end(scratch, p);
     }
 
@@ -455,18 +732,20 @@ where
         for i in 0..pairs.owners().min(p.len()) {
             for k in pairs.range_of(i) {
                 let j = pairs.partner(k);
-                let delta = pair_delta(domain, &p.x[i], &p.x[j]);
+                let geometry = Geometry::new(pair_delta(domain, &p.x[i], &p.x[j]));
                 let radsum = p.radius[i] + p.radius[j];
-                if delta.norm_squared() >= radsum * radsum {
+                if geometry.rsq >= radsum * radsum {
                     continue;
                 }
                 let mut history = pairs.history(k).to_vec();
                 let stored = history.clone();
-                if let Some(forces) = self.pair(p, i, j, delta, &mut history, &mut scratch, step) {
+                if let Some(forces) =
+                    self.pair(p, i, j, &geometry, &mut history, &mut scratch, step)
+                {
                     out.push(PairContact {
                         i,
                         j,
-                        delta,
+                        delta: geometry.delta,
                         forces,
                         history: stored,
                     });

@@ -48,7 +48,7 @@ impl PairTable {
     }
 
     /// The value at pair index `tp` (see [`PairTable::index`]).
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, tp: usize) -> f64 {
         self.values[tp]
     }

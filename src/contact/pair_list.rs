@@ -30,10 +30,9 @@ use std::collections::HashMap;
 use std::ops::Range;
 
 use super::kernel::pair_delta;
-use super::record::Forces;
 use super::HistorySlot;
 use crate::engine::domain::Domain;
-use crate::engine::particles::Particles;
+use crate::engine::particles::{Particles, Vec3};
 
 /// The granular pair list (CSR) with per-pair history.
 #[derive(Clone, Debug, PartialEq)]
@@ -47,16 +46,12 @@ pub struct PairList {
     history: Vec<f64>,
     /// The owner i of each entry (the CSR row), for loops over entries.
     owner: Vec<usize>,
-    /// For each particle, the entries it takes part in, in increasing entry order, coded as
-    /// `2k` (it is the owner of entry k) or `2k + 1` (the partner): CSR with
-    /// `incidence_offsets`. Summing a particle's contributions in this order reproduces the
-    /// serial loop's summation order exactly, which makes the parallel force loop bitwise
-    /// identical to the serial one.
-    incidence_offsets: Vec<usize>,
-    incidence: Vec<usize>,
-    /// The parallel force loop's per-entry results, kept between steps so that the buffer
-    /// (about 100 bytes per entry) is not allocated and page-faulted in at every step.
-    forces: Vec<Option<Forces>>,
+    /// The split of the rows among threads for the parallel force loop, made on first
+    /// use after each rebuild (see [`ThreadSplit`]).
+    split: Option<ThreadSplit>,
+    /// The parallel force loop's per-block buffers, kept between steps so that they are
+    /// not allocated and page-faulted in at every step.
+    buffers: Vec<BlockBuffers>,
 }
 
 impl PairList {
@@ -72,9 +67,8 @@ impl PairList {
             ids: Vec::new(),
             history: Vec::new(),
             owner: Vec::new(),
-            incidence_offsets: vec![0],
-            incidence: Vec::new(),
-            forces: Vec::new(),
+            split: None,
+            buffers: Vec::new(),
         }
     }
 
@@ -236,62 +230,119 @@ impl PairList {
         self.owner = (0..n)
             .flat_map(|i| std::iter::repeat_n(i, offsets[i + 1] - offsets[i]))
             .collect();
-        let mut counts = vec![0usize; n + 1];
-        for (k, &j) in partners.iter().enumerate() {
-            counts[self.owner[k] + 1] += 1;
-            counts[j + 1] += 1;
-        }
-        for a in 0..n {
-            counts[a + 1] += counts[a];
-        }
-        let mut next = counts.clone();
-        let mut incidence = vec![0usize; 2 * total];
-        for (k, &j) in partners.iter().enumerate() {
-            for (a, side) in [(self.owner[k], 0), (j, 1)] {
-                incidence[next[a]] = 2 * k + side;
-                next[a] += 1;
-            }
-        }
-        self.incidence_offsets = counts;
-        self.incidence = incidence;
+        self.split = None;
         self.offsets = offsets;
         self.partners = partners;
         self.ids = ids;
         self.history = history;
     }
 
-    /// What the parallel force loop needs: the owner and partner of every entry, the
-    /// histories, the history length, and the per-particle incidence lists (see the field
-    /// `incidence`).
-    pub(crate) fn parallel_parts(&mut self) -> ParallelParts<'_> {
+    /// What the parallel force loop needs for `threads` threads: the row offsets, the
+    /// partners, the histories, the history length and the split of the rows.
+    pub(crate) fn parallel_parts(&mut self, threads: usize) -> ParallelParts<'_> {
+        if self.split.as_ref().is_none_or(|s| s.threads() != threads) {
+            self.split = Some(ThreadSplit::new(&self.offsets, &self.partners, threads));
+        }
+        self.buffers.resize_with(threads, BlockBuffers::default);
         ParallelParts {
-            owner: &self.owner,
+            offsets: &self.offsets,
             partners: &self.partners,
             history: &mut self.history,
             history_len: self.history_len,
-            incidence_offsets: &self.incidence_offsets,
-            incidence: &self.incidence,
-            forces: &mut self.forces,
+            split: self.split.as_ref().expect("made above"),
+            buffers: &mut self.buffers,
         }
     }
 }
 
+/// One block's buffers in the parallel force loop: the copies of the force and torque
+/// columns it adds into (blocks after the first), and the contributions it leaves for
+/// after the parallel part (particle, force, torque).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(crate) struct BlockBuffers {
+    pub forces: Vec<Vec3>,
+    pub torques: Vec<Vec3>,
+    pub later: Vec<(usize, Vec3, Vec3)>,
+}
+
 /// Borrowed pieces of a [`PairList`] for the parallel force loop.
 pub(crate) struct ParallelParts<'a> {
-    /// Owner of each entry.
-    pub owner: &'a [usize],
+    /// CSR row offsets (one row per owner).
+    pub offsets: &'a [usize],
     /// Partner of each entry.
     pub partners: &'a [usize],
     /// Histories, `history_len` per entry.
     pub history: &'a mut [f64],
     /// History values per entry.
     pub history_len: usize,
-    /// CSR offsets of the incidence lists.
-    pub incidence_offsets: &'a [usize],
-    /// Incidence lists: `2k` (owner of entry k) or `2k + 1` (partner).
-    pub incidence: &'a [usize],
-    /// The reusable buffer of per-entry results.
-    pub forces: &'a mut Vec<Option<Forces>>,
+    /// The rows of each thread and the home thread of each particle.
+    pub split: &'a ThreadSplit,
+    /// One buffer set per block.
+    pub buffers: &'a mut [BlockBuffers],
+}
+
+/// The rows of the pair list cut into one contiguous block per thread (about equal numbers
+/// of entries), and each particle's *home* thread: the thread of the first entry it takes
+/// part in (as owner or partner).
+///
+/// In the serial loop a particle's force is the sum of its contributions in entry order.
+/// Blocks are in entry order, so a particle's contributions from its home block come first:
+/// the home thread adds them in place, in order; the later threads keep theirs in lists,
+/// which are applied after the parallel part, block after block. Every particle thus sums
+/// the same numbers in the same order as in the serial loop (bitwise equal results), and
+/// no two threads ever write the same particle.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct ThreadSplit {
+    /// Row (owner) bounds: thread t has rows `rows[t]..rows[t + 1]`.
+    rows: Vec<usize>,
+    /// Home thread of each particle (`u8::MAX`: in no entry).
+    home: Vec<u8>,
+}
+
+impl ThreadSplit {
+    fn new(offsets: &[usize], partners: &[usize], threads: usize) -> Self {
+        let threads = threads.clamp(1, usize::from(u8::MAX));
+        let n = offsets.len() - 1;
+        let total = partners.len();
+        let mut rows = vec![0];
+        for t in 1..threads {
+            let target = total * t / threads;
+            let start = *rows.last().expect("not empty");
+            let row = start + offsets[start..n].partition_point(|&o| o < target);
+            rows.push(row.min(n));
+        }
+        rows.push(n);
+        let mut home = vec![u8::MAX; n];
+        for t in 0..threads {
+            let tag = t as u8;
+            for i in rows[t]..rows[t + 1] {
+                for &j in &partners[offsets[i]..offsets[i + 1]] {
+                    for x in [i, j] {
+                        if home[x] == u8::MAX {
+                            home[x] = tag;
+                        }
+                    }
+                }
+            }
+        }
+        ThreadSplit { rows, home }
+    }
+
+    /// Number of threads (blocks).
+    pub fn threads(&self) -> usize {
+        self.rows.len() - 1
+    }
+
+    /// The rows of block t.
+    pub fn rows(&self, t: usize) -> Range<usize> {
+        self.rows[t]..self.rows[t + 1]
+    }
+
+    /// Whether particle x's contributions from block t are added in place (t is its home).
+    #[inline(always)]
+    pub fn is_home(&self, x: usize, t: usize) -> bool {
+        usize::from(self.home[x]) == t
+    }
 }
 
 #[cfg(test)]

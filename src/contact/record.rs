@@ -107,7 +107,7 @@ impl Forces {
     /// Adds a force of magnitude `f` along the normal: `F_i += f n`, `F_j += -(f n)`
     /// (pairs); for primitive walls `F_i += (f · area_ratio) n` with `area_ratio = 1`
     /// (doc 1.3, 5). Positive `f` pushes the surfaces apart.
-    #[inline]
+    #[inline(always)]
     pub fn add_normal(&mut self, c: &Contact, f: f64) {
         let fx = f * c.en.x;
         let fy = f * c.en.y;
@@ -125,7 +125,7 @@ impl Forces {
     /// Adds a tangential force `Ft` at the contact point (doc 3.1 step 5):
     /// `F_i += Ft`, `F_j += -Ft`, `τ = n × Ft`, `T_i += -c_i τ`, `T_j += -c_j τ`
     /// (walls: i only, `area_ratio = 1`).
-    #[inline]
+    #[inline(always)]
     pub fn add_tangential(&mut self, c: &Contact, ft: Vec3) {
         let n = c.en;
         let tor1 = n.y * ft.z - n.z * ft.y;
@@ -148,7 +148,7 @@ impl Forces {
     }
 
     /// Adds a rolling-resistance torque `M` (doc 4): `T_i -= M`, `T_j += M`.
-    #[inline]
+    #[inline(always)]
     pub fn add_rolling(&mut self, c: &Contact, m: Vec3) {
         self.ti.x -= m.x;
         self.ti.y -= m.y;
@@ -162,19 +162,19 @@ impl Forces {
 }
 
 /// `a · b` summed as `a_x b_x + a_y b_y + a_z b_z` (the order LIGGGHTS uses).
-#[inline]
+#[inline(always)]
 pub fn dot3(a: &Vec3, b: &Vec3) -> f64 {
     a.x * b.x + a.y * b.y + a.z * b.z
 }
 
 /// `|a| = sqrt(a_x² + a_y² + a_z²)`.
-#[inline]
+#[inline(always)]
 pub fn norm3(a: &Vec3) -> f64 {
     dot3(a, a).sqrt()
 }
 
 /// The tangential part `a - n (a · n)` of `a` (each component `a_k - n_k s`, `s = a · n`).
-#[inline]
+#[inline(always)]
 pub fn remove_normal(a: &Vec3, n: &Vec3) -> Vec3 {
     let s = dot3(a, n);
     Vec3::new(a.x - n.x * s, a.y - n.y * s, a.z - n.z * s)

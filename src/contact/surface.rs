@@ -12,7 +12,7 @@ use crate::engine::particles::Vec3;
 /// `δ = (R_i + R_j) - r`; `c_i = R_i - δ/2`, `c_j = R_j - δ/2`;
 /// `w = (c_i ω_i + c_j ω_j) (1/r)`; `v_tr = v_t - (w × d)` (component form of doc 0).
 /// Expects `delta`, `r`, `rinv`, `radi`, `radj`, `radsum`, `omega_i`, `omega_j` set.
-#[inline]
+#[inline(always)]
 pub fn pair_kinematics(c: &mut Contact, v_i: &Vec3, v_j: &Vec3) {
     let rinv = c.rinv;
     c.en = Vec3::new(c.delta.x * rinv, c.delta.y * rinv, c.delta.z * rinv);
@@ -34,7 +34,7 @@ pub fn pair_kinematics(c: &mut Contact, v_i: &Vec3, v_j: &Vec3) {
 /// `δ_w = -gap` gives `r_w = R - δ_w`, `rinv = 1/r_w`, `n = d rinv` with `d = -Δ`;
 /// `v_r = v_i - v_wall`; `δ = R - r_w`; lever arm `c = R - δ_w/2`; `w = (c ω_i) rinv`.
 /// Expects `delta`, `radi`, `radsum = radi`, `omega_i` set; sets `r`, `rinv`, `rsq`.
-#[inline]
+#[inline(always)]
 pub fn wall_kinematics(c: &mut Contact, deltan_wall: f64, v_i: &Vec3, v_wall: &Vec3) {
     c.r = c.radi - deltan_wall;
     c.rinv = 1.0 / c.r;
@@ -57,7 +57,7 @@ pub fn wall_kinematics(c: &mut Contact, deltan_wall: f64, v_i: &Vec3, v_wall: &V
 
 /// Sets `v_tr` from the record's `n`, `v_n`, `d` and the scaled spin `wr` (see
 /// [`tangential_velocity`]).
-#[inline]
+#[inline(always)]
 fn finish(c: &mut Contact, vr: &Vec3, wr: Vec3) {
     c.vtr = tangential_velocity(c, vr, &wr);
     c.wr = wr;
@@ -66,7 +66,7 @@ fn finish(c: &mut Contact, vr: &Vec3, wr: Vec3) {
 /// The relative tangential velocity at the contact point for a scaled relative spin `wr`
 /// (1/s): `v_t = v_r - v_n n`, then `v_tr,x = v_t,x - (d_z w_y - d_y w_z)` and cyclic
 /// (doc 0), with `n`, `v_n` and `d` from the record (m/s).
-#[inline]
+#[inline(always)]
 pub fn tangential_velocity(c: &Contact, vr: &Vec3, wr: &Vec3) -> Vec3 {
     let n = c.en;
     let vn = c.vn;

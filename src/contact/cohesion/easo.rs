@@ -38,7 +38,7 @@ impl Easo {
 /// computes): each particle gives the part of its film `V_f` inside the cone towards the
 /// other, `V_i,b = ½ V_f,i (1 - sqrt(1 - R_j²/(R_i+R_j)²))` and the same for j. Returns
 /// `(V_i,b, V_j,b)` (m³ × 1000, see [`super::liquid_bridge`]).
-#[inline]
+#[inline(always)]
 pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
     let (ri, rj) = (c.radi, c.radj);
     let rs2 = c.radsum * c.radsum;
@@ -55,7 +55,7 @@ pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
 /// `V* = V_b/R_2³`, `A = -1.1 V*^-0.53`, `B = (-0.148 ln V* - 0.96) θ² - 0.0082 ln V* +
 /// 0.48`, `C = 0.0018 ln V* + 0.078`. `gap = None` is contact (`s = 0`, the `A` term
 /// dropped as LIGGGHTS does).
-#[inline]
+#[inline(always)]
 pub fn capillary_force(
     p: &BridgeParameters,
     c: &Contact,

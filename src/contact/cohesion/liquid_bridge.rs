@@ -31,14 +31,14 @@ pub const MIN_BRIDGE_VOLUME: f64 = 1e-14;
 
 /// The scaled film volume `FILM_FACTOR π r³ c` of a particle of radius `r` (m) with liquid
 /// content `c` (m³ × 1000).
-#[inline]
+#[inline(always)]
 pub fn film_volume(r: f64, content: f64) -> f64 {
     FILM_FACTOR * std::f64::consts::PI * r * r * r * content
 }
 
 /// Whether the bridge flag of a pair history says a bridge exists (LIGGGHTS
 /// `compDouble(contflag, 1, 1e-6)`).
-#[inline]
+#[inline(always)]
 pub fn bridge_exists(flag: f64) -> bool {
     (flag - 1.0).abs() < 1e-6
 }
@@ -103,14 +103,14 @@ impl BridgeParameters {
 
     /// The effective contact angle of a pair (rad). LIGGGHTS 3.8 computes
     /// `0.5 θ_i θ_j` (a product, where the manuals write the mean `0.5 (θ_i + θ_j)`).
-    #[inline]
+    #[inline(always)]
     pub fn contact_angle(&self, c: &Contact) -> f64 {
         0.5 * self.contact_angle[c.itype] * self.contact_angle[c.jtype]
     }
 
     /// The gap beyond which any bridge breaks: `(maxSeparationDistanceRatio - 1)(R_i + R_j)`
     /// (m).
-    #[inline]
+    #[inline(always)]
     pub fn max_gap(&self, c: &Contact) -> f64 {
         (self.max_separation_ratio - 1.0) * (c.radi + c.radj)
     }
@@ -126,7 +126,7 @@ impl BridgeParameters {
     /// `ln(1/s*)`: returns `(F_n, F_t/v_t)` with the Stokes factor `k = -6 π η R*` (kg/s),
     /// `F_n = k v_n / s*` (N) and `F_t / v_t = (8/15 ln(1/s*) + 0.9588) k` (kg/s), 8/15
     /// written 0.5333333 as in LIGGGHTS.
-    #[inline]
+    #[inline(always)]
     pub fn viscous(&self, c: &Contact, vn: f64, gap_ratio: f64, ln_inverse: f64) -> (f64, f64) {
         let stokes = -6.0 * std::f64::consts::PI * self.viscosity * c.reff;
         (
@@ -136,7 +136,7 @@ impl BridgeParameters {
     }
 
     /// The viscous force of a touching pair: `s* = minSeparationDistanceRatio`.
-    #[inline]
+    #[inline(always)]
     pub fn viscous_touching(&self, c: &Contact) -> (f64, f64) {
         self.viscous(
             c,
@@ -147,7 +147,7 @@ impl BridgeParameters {
     }
 
     /// The viscous force across a gap `s` (m): `s* = max(minSeparationDistanceRatio, s/R*)`.
-    #[inline]
+    #[inline(always)]
     pub fn viscous_gap(&self, c: &Contact, gap: f64) -> (f64, f64) {
         let ratio = self.min_separation_ratio.max(gap / c.reff);
         self.viscous(c, c.vn, ratio, (1.0 / ratio).ln())
@@ -156,7 +156,7 @@ impl BridgeParameters {
     /// Applies a touching bridge's normal force `f_n` (capillary + viscous, N, negative =
     /// attractive) and tangential viscous coefficient `ft_over_vt` (kg/s) with the contact
     /// point velocity and lever arms of the record; `tangential_reduce` adds `f_n` to `Fn`.
-    #[inline]
+    #[inline(always)]
     pub fn apply_touching(&self, c: &mut Contact, f_n: f64, ft_over_vt: f64, acc: &mut Forces) {
         if self.tangential_reduce {
             c.fn_ += f_n;
@@ -167,7 +167,7 @@ impl BridgeParameters {
     /// Applies the force of a bridge across a gap: LIGGGHTS evaluates the tangential
     /// velocity and the torques with the particle radii as lever arms, `w = (R_i ω_i + R_j
     /// ω_j)/r`, and never adds it to `Fn`.
-    #[inline]
+    #[inline(always)]
     pub fn apply_close(c: &Contact, f_n: f64, ft_over_vt: f64, acc: &mut Forces) {
         let wr = Vec3::new(
             (c.radi * c.omega_i.x + c.radj * c.omega_j.x) * c.rinv,
@@ -182,7 +182,7 @@ impl BridgeParameters {
 impl BridgeParameters {
     /// A touching pair: sets the bridge flag, and unless the bridge volume (m³ × 1000) is
     /// negligible applies `capillary` (N) plus the viscous force ([`Self::apply_touching`]).
-    #[inline]
+    #[inline(always)]
     pub fn touching(
         &self,
         c: &mut Contact,
@@ -205,7 +205,7 @@ impl BridgeParameters {
     /// a breaking one clears the flag and returns its liquid ([`BridgeScratch::rupture`],
     /// `given` = what each particle gave, m³ × 1000). Returns whether a force was added.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub fn across_gap(
         &self,
         state: BridgeState,
@@ -242,7 +242,7 @@ impl BridgeParameters {
 /// Adds `F = f_n n + F_t` with `F_t = (F_t/v_t) v_tr` to i and `-F` to j, and the torques
 /// `-c_i (n × F_t)` to i and `-c_j (n × F_t)` to j, each component summed as one term
 /// (LIGGGHTS adds `fx = f_n n_x + F_t,x` in one go).
-#[inline]
+#[inline(always)]
 fn apply(
     c: &Contact,
     acc: &mut Forces,
@@ -289,7 +289,7 @@ pub enum BridgeState {
 /// `s > max_gap`; a bridge is (or becomes) active when `s < s_rupture` and `s < max_gap`;
 /// otherwise an existing bridge breaks. `s_rupture = (1 + θ/2) V_b^(1/3)` (Lian et al. 1993)
 /// with `V_b` the bridge volume (m³).
-#[inline]
+#[inline(always)]
 pub fn bridge_state(exists: bool, gap: f64, rupture_gap: f64, max_gap: f64) -> BridgeState {
     if gap > max_gap && exists {
         BridgeState::Breaks
@@ -304,7 +304,7 @@ pub fn bridge_state(exists: bool, gap: f64, rupture_gap: f64, max_gap: f64) -> B
 
 /// The Lian rupture gap `(1 + θ/2) V_b^(1/3)` (m) of a bridge of scaled volume
 /// `bridge_volume` (m³ × 1000): `(1 + 0.5 θ) cbrt(V_b,1000) 0.1`.
-#[inline]
+#[inline(always)]
 pub fn rupture_gap(contact_angle: f64, bridge_volume: f64) -> f64 {
     (1.0 + 0.5 * contact_angle) * bridge_volume.cbrt() * 0.1
 }

@@ -50,13 +50,13 @@ pub trait CohesionModel: Send + Sync + 'static {
 
     /// The interaction range as a multiple of the contact distance `R_i + R_j` (>= 1);
     /// 1 for dry models. LIGGGHTS's neighbour `contact_distance_factor`.
-    #[inline]
+    #[inline(always)]
     fn range_factor(&self) -> f64 {
         1.0
     }
 
     /// Prepares the scratch data of one force pass.
-    #[inline]
+    #[inline(always)]
     fn begin(&self, _particles: &Particles) -> Self::Scratch {
         Self::Scratch::default()
     }
@@ -75,7 +75,7 @@ pub trait CohesionModel: Send + Sync + 'static {
     /// `range_factor() > 1`). The record holds the geometry and kinematics of the surface
     /// model (`deltan` < 0 is minus the gap) but no normal-model values. Returns whether a
     /// force was added to `acc` (LIGGGHTS `has_force_update`).
-    #[inline]
+    #[inline(always)]
     fn close(
         &self,
         _c: &Contact,
@@ -87,7 +87,7 @@ pub trait CohesionModel: Send + Sync + 'static {
     }
 
     /// Finishes the pass: writes per-particle results from the scratch.
-    #[inline]
+    #[inline(always)]
     fn end(&self, _scratch: Self::Scratch, _particles: &mut Particles) {}
 
     /// Warnings about the model's settings, printed at run set-up.

@@ -11,6 +11,6 @@ impl CohesionModel for CohesionOff {
     const NAME: &'static str = "off";
     type Scratch = ();
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, _c: &mut Contact, _history: &mut [f64], _s: &mut (), _acc: &mut Forces) {}
 }

@@ -30,7 +30,7 @@ impl Sjkr {
 }
 
 /// The SJKR contact area (m²) of doc 5, in LIGGGHTS's evaluation order.
-#[inline]
+#[inline(always)]
 pub fn sjkr_area(c: &Contact) -> f64 {
     let r = c.r;
     let ri = c.radi;
@@ -48,7 +48,7 @@ impl CohesionModel for Sjkr {
     const NAME: &'static str = "sjkr";
     type Scratch = ();
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64], _s: &mut (), acc: &mut Forces) {
         let f = -self.energy_density.at(c.tp) * sjkr_area(c);
         if self.tangential_reduce {

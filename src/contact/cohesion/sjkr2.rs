@@ -31,7 +31,7 @@ impl CohesionModel for Sjkr2 {
     const NAME: &'static str = "sjkr2";
     type Scratch = ();
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64], _s: &mut (), acc: &mut Forces) {
         let pi = std::f64::consts::PI;
         let r = c.r;

@@ -84,7 +84,7 @@ impl Washino {
     /// `limitLiquidContent`: lowers the contents of i and j to their type's
     /// `maxLiquidContent` (LIGGGHTS changes the particle's content itself, at every contact
     /// evaluation).
-    #[inline]
+    #[inline(always)]
     fn limit(&self, c: &Contact, s: &mut BridgeScratch) {
         let Some(max) = &self.max_content else { return };
         for (k, t) in [(c.i, c.itype), (c.j, c.jtype)] {
@@ -96,7 +96,7 @@ impl Washino {
     }
 
     /// The films `(V_f,i, V_f,j)` and the bridge volume `f (V_f,i + V_f,j)` (m³ × 1000).
-    #[inline]
+    #[inline(always)]
     fn volumes(&self, c: &Contact, s: &BridgeScratch) -> (f64, f64, f64) {
         let vi = film_volume(c.radi, s.content[c.i]);
         let vj = film_volume(c.radj, s.content[c.j]);
@@ -108,7 +108,7 @@ impl Washino {
 /// `bridge` (m³ × 1000) across the gap `s` > 0 (m), manual: `F = -2π R* γ (cos θ /
 /// (1 + s/(2 d_sp)) + sin α sin(α + θ))` with `p = -1 + sqrt(1 + 2 V_b/(π R* s²))`,
 /// `d_sp = ½ s p`, `α = sqrt(s/R* p)`.
-#[inline]
+#[inline(always)]
 pub fn capillary_force_gap(
     p: &BridgeParameters,
     c: &Contact,
@@ -129,7 +129,7 @@ pub fn capillary_force_gap(
 
 /// The Rabinovich capillary force of a touching pair (LIGGGHTS, Rabinovich eq. A11 with the
 /// signed gap `s = r - R_i - R_j` <= 0): `F = -2π R* γ cos θ (1 - s sqrt(π R*/(2 V_b)))`.
-#[inline]
+#[inline(always)]
 pub fn capillary_force_touching(p: &BridgeParameters, c: &Contact, bridge: f64, angle: f64) -> f64 {
     let pi = std::f64::consts::PI;
     let gap = c.r - (c.radi + c.radj);

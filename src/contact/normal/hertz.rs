@@ -41,7 +41,7 @@ impl Hertz {
 impl NormalModel for Hertz {
     const NAME: &'static str = "hertz";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
         let yeff = self.yeff.at(c.tp);
         let geff = self.geff.at(c.tp);

@@ -44,7 +44,7 @@ impl HertzStiffness {
 impl NormalModel for HertzStiffness {
     const NAME: &'static str = "hertz/stiffness";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
         let polyhertz = (c.reff * c.deltan).sqrt();
         let kn = polyhertz * self.kn.at(c.tp);

@@ -11,7 +11,7 @@ pub const KT_TO_KN_USER: f64 = 0.285714286;
 
 /// `kn = (16/15) s Y* (15 m* v_c² / (16 s Y*))^0.2` with `s = sqrt(R*)` (N/m), evaluated
 /// `((16/15)·s)·Y*·pow((((15·m*)·v_c)·v_c) / ((16·s)·Y*), 0.2)` (doc 2.1). Independent of δ.
-#[inline]
+#[inline(always)]
 pub fn hooke_kn(reff: f64, meff: f64, yeff: f64, char_vel: f64) -> f64 {
     let sqrtval = reff.sqrt();
     16.0 / 15.0
@@ -59,7 +59,7 @@ impl Hooke {
 impl NormalModel for Hooke {
     const NAME: &'static str = "hooke";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
         let yeff = self.yeff.at(c.tp);
         let kn = hooke_kn(c.reff, c.meff, yeff, self.char_vel);

@@ -55,7 +55,7 @@ impl NormalModel for HookeHysteresis {
     const NAME: &'static str = "hooke/hysteresis";
     const HISTORY: &'static [HistorySlot] = &[HistorySlot::Symmetric];
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, history: &mut [f64]) {
         let tp = c.tp;
         let deltan = c.deltan;
@@ -110,7 +110,7 @@ impl NormalModel for HookeHysteresis {
         c.gammat = gammat;
     }
 
-    #[inline]
+    #[inline(always)]
     fn close(&self, history: &mut [f64]) {
         history[0] = 0.0;
     }

@@ -53,7 +53,7 @@ impl HookeStiffness {
 impl NormalModel for HookeStiffness {
     const NAME: &'static str = "hooke/stiffness";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
         let kn = self.kn.at(c.tp);
         let kt = self.kt.at(c.tp);

@@ -34,7 +34,7 @@ pub trait NormalModel: Send + Sync + 'static {
 
     /// A pair that is close but not touching (only with a cohesion range factor > 1):
     /// LIGGGHTS's `surfacesClose` hook, e.g. hooke/hysteresis resets `δmax`.
-    #[inline]
+    #[inline(always)]
     fn close(&self, _history: &mut [f64]) {}
 
     /// Exponent of the stress-strain law: 1.5 for Hertz-type, 1 for Hooke-type models
@@ -50,7 +50,7 @@ pub trait NormalModel: Send + Sync + 'static {
 
 /// `Fn = (-gamman v_n) + kn δ`, set to 0 when negative if `limit_force` (doc 1.3):
 /// the damping term first, then the elastic term, then summed.
-#[inline]
+#[inline(always)]
 pub fn damped_spring(gamman: f64, vn: f64, kn: f64, deltan: f64, limit_force: bool) -> f64 {
     let damping = -gamman * vn;
     let elastic = kn * deltan;

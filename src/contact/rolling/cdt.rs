@@ -33,7 +33,7 @@ impl Cdt {
 impl RollingModel for Cdt {
     const NAME: &'static str = "cdt";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &Contact, _history: &mut [f64], acc: &mut Forces) {
         let rmu = self.rolling_friction.at(c.tp);
         let mut torque = Vec3::zeros();

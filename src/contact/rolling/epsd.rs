@@ -45,7 +45,7 @@ impl RollingModel for Epsd {
         HistorySlot::Antisymmetric,
     ];
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces) {
         let rmu = self.rolling_friction.at(c.tp);
         let reff = c.reff;
@@ -88,7 +88,7 @@ impl RollingModel for Epsd {
         acc.add_rolling(c, m);
     }
 
-    #[inline]
+    #[inline(always)]
     fn close(&self, history: &mut [f64]) {
         history[..3].fill(0.0);
     }

@@ -33,7 +33,7 @@ impl Epsd2 {
 
 /// The relative rotation rate rolling springs integrate: pair `ω_i - ω_j`, wall the scaled
 /// spin `c ω_i / r_w`; without `torsionTorque` its normal part is removed (doc 4.2, 4.3).
-#[inline]
+#[inline(always)]
 pub fn rolling_rate(c: &Contact, torsion_torque: bool) -> Vec3 {
     let w = if c.is_wall {
         c.wr
@@ -55,7 +55,7 @@ impl RollingModel for Epsd2 {
         HistorySlot::Antisymmetric,
     ];
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces) {
         let rmu = self.rolling_friction.at(c.tp);
         let wt = rolling_rate(c, self.torsion_torque);
@@ -80,7 +80,7 @@ impl RollingModel for Epsd2 {
         acc.add_rolling(c, m);
     }
 
-    #[inline]
+    #[inline(always)]
     fn close(&self, history: &mut [f64]) {
         history[..3].fill(0.0);
     }

@@ -28,6 +28,6 @@ pub trait RollingModel: Send + Sync + 'static {
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces);
 
     /// LIGGGHTS's `surfacesClose` hook for a near, non-touching contact.
-    #[inline]
+    #[inline(always)]
     fn close(&self, _history: &mut [f64]) {}
 }

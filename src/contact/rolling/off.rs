@@ -10,6 +10,6 @@ pub struct RollingOff;
 impl RollingModel for RollingOff {
     const NAME: &'static str = "off";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, _c: &Contact, _history: &mut [f64], _acc: &mut Forces) {}
 }

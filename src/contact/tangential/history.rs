@@ -41,7 +41,7 @@ impl TangentialModel for History {
         HistorySlot::Antisymmetric,
     ];
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces) {
         let n = c.en;
         let mut u = [history[0], history[1], history[2]];
@@ -84,7 +84,7 @@ impl TangentialModel for History {
         acc.add_tangential(c, Vec3::new(ft[0], ft[1], ft[2]));
     }
 
-    #[inline]
+    #[inline(always)]
     fn close(&self, history: &mut [f64]) {
         history[..3].fill(0.0);
     }

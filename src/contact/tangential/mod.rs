@@ -24,6 +24,6 @@ pub trait TangentialModel: Send + Sync + 'static {
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces);
 
     /// LIGGGHTS's `surfacesClose` hook for a near, non-touching contact.
-    #[inline]
+    #[inline(always)]
     fn close(&self, _history: &mut [f64]) {}
 }

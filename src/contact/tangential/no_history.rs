@@ -27,7 +27,7 @@ impl NoHistory {
 impl TangentialModel for NoHistory {
     const NAME: &'static str = "no_history";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, c: &Contact, _history: &mut [f64], acc: &mut Forces) {
         let v = c.vtr;
         let vrel = (v.x * v.x + v.y * v.y + v.z * v.z).sqrt();

@@ -13,6 +13,6 @@ pub struct TangentialOff;
 impl TangentialModel for TangentialOff {
     const NAME: &'static str = "off";
 
-    #[inline]
+    #[inline(always)]
     fn touching(&self, _c: &Contact, _history: &mut [f64], _acc: &mut Forces) {}
 }
