@@ -137,6 +137,21 @@ fn set_up_warns_when_the_timestep_is_large_for_the_contact_stiffness() {
     let fine = wall_drop("", "c_rke", 0);
     let run = common::deck(&fine, &[]);
     assert!(!run.stderr.contains("timestep too large"), "{}", run.stderr);
+    // Without an integrator nothing moves, so no contact can go unstable: a fixed bed
+    // (e.g. one drying with an evaporation timestep of seconds) gets no warning.
+    let fixed: String = deck
+        .lines()
+        .filter(|l| !l.contains("nve/sphere"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_ne!(
+        fixed.len(),
+        deck.len(),
+        "the deck has an integrator to remove"
+    );
+    let run = common::deck(&fixed, &[]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    assert!(!run.stderr.contains("timestep too large"), "{}", run.stderr);
 }
 
 #[test]

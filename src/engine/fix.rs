@@ -190,6 +190,13 @@ pub trait Fix: Send {
     /// After the step.
     fn end_of_step(&mut self, _ctx: &mut StepContext) {}
 
+    /// Whether this fix moves particles (a time integrator such as nve/sphere). Without one
+    /// the contacts of a deck never change, and the set-up does not warn about a timestep
+    /// too large for the contact stiffness.
+    fn integrates_positions(&self) -> bool {
+        false
+    }
+
     /// The group (bit) whose particles the contact models treat as infinitely heavy
     /// (`fix freeze`), if this fix holds one.
     fn frozen_group(&self) -> Option<u32> {

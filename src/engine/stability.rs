@@ -123,15 +123,18 @@ pub fn time_scales(
 
 impl Simulation {
     /// The run set-up warnings: a timestep above [`RAYLEIGH_LIMIT`] of the Rayleigh time or
-    /// [`HERTZ_LIMIT`] of the Hertz time (when the pair model has a Young's modulus and the
-    /// materials are defined), and pairs overlapping by more than [`OVERLAP_LIMIT`] of the
-    /// smaller radius (from the pair list just built).
+    /// [`HERTZ_LIMIT`] of the Hertz time (when the pair model has a Young's modulus, the
+    /// materials are defined and some fix moves the particles: in a fixed bed, e.g. one
+    /// drying with an evaporation timestep of seconds, no contact can go unstable), and
+    /// pairs overlapping by more than [`OVERLAP_LIMIT`] of the smaller radius (from the pair
+    /// list just built).
     pub(super) fn stability_warnings(&self) -> Vec<Diagnostic> {
         let mut warnings = Vec::new();
         let Some(pair) = &self.pair else {
             return warnings;
         };
-        if let Some(field) = pair.field.as_deref() {
+        let moving = self.fixes.iter().any(|f| f.integrates_positions());
+        if let Some(field) = pair.field.as_deref().filter(|_| moving) {
             let p = &self.particles;
             if let Ok(Some(s)) = time_scales(p, 1, &self.global_properties, self.ntypes, field, 0.0)
             {

@@ -118,6 +118,10 @@ impl Fix for NveLimit {
         Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE
     }
 
+    fn integrates_positions(&self) -> bool {
+        true
+    }
+
     fn init(&mut self, _ctx: &mut StepContext) -> Result<(), String> {
         self.count = 0;
         Ok(())

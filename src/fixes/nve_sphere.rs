@@ -80,6 +80,10 @@ impl Fix for NveSphere {
         Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE
     }
 
+    fn integrates_positions(&self) -> bool {
+        true
+    }
+
     fn initial_integrate(&mut self, ctx: &mut StepContext) {
         self.kick(ctx, true);
     }
