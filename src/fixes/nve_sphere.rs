@@ -38,28 +38,33 @@ impl NveSphere {
         let dtfrot = dtf / SPHERE_INERTIA;
         let dt = ctx.dt;
         let p = &mut *ctx.particles;
-        for i in 0..p.len() {
-            if p.mask[i] & self.group_bit == 0 {
+        let n = p.len();
+        // Columns cut to the same length: one bounds check per particle.
+        let (mask, mass, radius) = (&p.mask[..n], &p.mass[..n], &p.radius[..n]);
+        let (f, torque) = (&p.f[..n], &p.torque[..n]);
+        let (x, v, omega) = (&mut p.x[..n], &mut p.v[..n], &mut p.omega[..n]);
+        for i in 0..n {
+            if mask[i] & self.group_bit == 0 {
                 continue;
             }
-            let m = p.mass[i];
+            let m = mass[i];
             let dtfm = dtf / m;
-            let f = p.f[i];
-            let v = &mut p.v[i];
-            v.x += dtfm * f.x;
-            v.y += dtfm * f.y;
-            v.z += dtfm * f.z;
+            let fi = f[i];
+            let vi = &mut v[i];
+            vi.x += dtfm * fi.x;
+            vi.y += dtfm * fi.y;
+            vi.z += dtfm * fi.z;
             if drift {
-                let v = p.v[i];
-                let x = &mut p.x[i];
-                x.x += dt * v.x;
-                x.y += dt * v.y;
-                x.z += dt * v.z;
+                let vi = v[i];
+                let xi = &mut x[i];
+                xi.x += dt * vi.x;
+                xi.y += dt * vi.y;
+                xi.z += dt * vi.z;
             }
-            let r = p.radius[i];
+            let r = radius[i];
             let dtirot = dtfrot / (r * r * m);
-            let t = p.torque[i];
-            let w = &mut p.omega[i];
+            let t = torque[i];
+            let w = &mut omega[i];
             w.x += dtirot * t.x;
             w.y += dtirot * t.y;
             w.z += dtirot * t.z;
