@@ -258,9 +258,10 @@ run 400
 /// periodic in x and y, gravity) settles under its weight: the column rings in its slow
 /// vertical mode, and that ringing must only decay, never grow (no energy creep): the
 /// largest kinetic energy of each quarter of the 2e4 steps is below that of the quarter
-/// before it after the first (measured maxima 9.3e-7, 8.9e-8, 6.5e-8, 1.4e-8 J), and the
+/// before it after the first (measured maxima 9.26e-7, 8.91e-8, 8.68e-8, 1.40e-8 J), and the
 /// bed height swings less in the last quarter than in the second. (The 1e5
-/// particles over 1e5 steps, scaled to the test's time budget.)
+/// particles over 1e5 steps, scaled to the test's time budget; scripts/bed-at-rest runs the full
+/// size, docs/validation/hard-cases.md.)
 #[test]
 fn a_bed_at_rest_does_not_creep() {
     let deck = format!(
