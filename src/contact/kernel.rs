@@ -316,24 +316,22 @@ where
             let len = (offsets[rows.end] - offsets[rows.start]) * history_len;
             let (mine, rest) = std::mem::take(&mut history).split_at_mut(len);
             history = rest;
-            blocks.push((t, rows, mine, sink.homed(split, t)));
+            blocks.push((rows, mine, sink.homed(split, t)));
         }
-        blocks
-            .into_par_iter()
-            .for_each(|(_, rows, hist, mut sink)| {
-                let mut scratch = C::Scratch::default();
-                self.rows(
-                    &view,
-                    domain,
-                    offsets,
-                    partners,
-                    rows,
-                    hist,
-                    &mut scratch,
-                    step,
-                    &mut sink,
-                );
-            });
+        blocks.into_par_iter().for_each(|(rows, hist, mut sink)| {
+            let mut scratch = C::Scratch::default();
+            self.rows(
+                &view,
+                domain,
+                offsets,
+                partners,
+                rows,
+                hist,
+                &mut scratch,
+                step,
+                &mut sink,
+            );
+        });
         let (_, f, torque) = View::split(p);
         for (t, b) in others.iter().enumerate() {
             for x in 0..f.len() {
@@ -389,7 +387,7 @@ where
                     } else {
                         histories.next().expect("one history per entry")
                     };
-                    if let Some(acc) = self.evaluate(view, i, j, geometry, hist, scratch, step) {
+                    if let Some(acc) = self.pair(view, i, j, geometry, hist, scratch, step) {
                         if owned {
                             fi += acc.fi;
                             ti += acc.ti;
@@ -469,28 +467,13 @@ where
         }
     }
 
-    /// One pair (i, j) with the separation `geometry` (see [`Geometry`]): contact iff
-    /// `r² < (R_i+R_j)²` (strict, doc 1.4), near iff `r² < ((f² (R_i+R_j)) (R_i+R_j))` with
-    /// the range factor f > 1. Returns the force/torque increments, `None` if none.
+    /// One pair (i, j) of the particle columns `p` with the separation `geometry` (see
+    /// [`Geometry`]): contact iff `r² < (R_i+R_j)²` (strict, doc 1.4), near iff
+    /// `r² < ((f² (R_i+R_j)) (R_i+R_j))` with the range factor f > 1. Returns the
+    /// force/torque increments, `None` if none.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn pair(
-        &self,
-        p: &Particles,
-        i: usize,
-        j: usize,
-        geometry: &Geometry,
-        history: &mut [f64],
-        scratch: &mut C::Scratch,
-        step: Step,
-    ) -> Option<Forces> {
-        self.evaluate(&View::new(p), i, j, geometry, history, scratch, step)
-    }
-
-    /// [`Kernel::pair`] on the columns `p`.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn evaluate(
+    fn pair(
         &self,
         p: &View,
         i: usize,
@@ -728,6 +711,7 @@ where
     ) -> Vec<PairContact> {
         let step = Step { dt, update: false };
         let mut scratch = self.cohesion.begin(p);
+        let view = View::new(p);
         let mut out = Vec::new();
         for i in 0..pairs.owners().min(p.len()) {
             for k in pairs.range_of(i) {
@@ -740,7 +724,7 @@ where
                 let mut history = pairs.history(k).to_vec();
                 let stored = history.clone();
                 if let Some(forces) =
-                    self.pair(p, i, j, &geometry, &mut history, &mut scratch, step)
+                    self.pair(&view, i, j, &geometry, &mut history, &mut scratch, step)
                 {
                     out.push(PairContact {
                         i,
