@@ -240,16 +240,18 @@ impl PairList {
     /// What the parallel force loop needs for `threads` threads: the row offsets, the
     /// partners, the histories, the history length and the split of the rows.
     pub(crate) fn parallel_parts(&mut self, threads: usize) -> ParallelParts<'_> {
+        let threads = threads.clamp(1, ThreadSplit::MAX_BLOCKS);
         if self.split.as_ref().is_none_or(|s| s.threads() != threads) {
             self.split = Some(ThreadSplit::new(&self.offsets, &self.partners, threads));
         }
+        let split = self.split.as_ref().expect("made above");
         self.buffers.resize_with(threads, BlockBuffers::default);
         ParallelParts {
             offsets: &self.offsets,
             partners: &self.partners,
             history: &mut self.history,
             history_len: self.history_len,
-            split: self.split.as_ref().expect("made above"),
+            split,
             buffers: &mut self.buffers,
         }
     }
@@ -300,8 +302,13 @@ pub(crate) struct ThreadSplit {
 }
 
 impl ThreadSplit {
+    /// The most blocks (threads) a split has: home blocks are stored as `u8`, `u8::MAX`
+    /// marking particles in no entry.
+    pub const MAX_BLOCKS: usize = u8::MAX as usize;
+
+    /// The split of the rows `offsets` (CSR, `partners`) into `threads` blocks
+    /// (1..=[`ThreadSplit::MAX_BLOCKS`]).
     fn new(offsets: &[usize], partners: &[usize], threads: usize) -> Self {
-        let threads = threads.clamp(1, usize::from(u8::MAX));
         let n = offsets.len() - 1;
         let total = partners.len();
         let mut rows = vec![0];
@@ -415,6 +422,22 @@ mod tests {
         list.rebuild(&[(0, 1)], &p, &d);
         assert_eq!(list.ids(0), [2, 1]);
         assert_eq!(list.history(0), &[-1.0, 2.0, 3.0]);
+    }
+
+    /// Rows 0..4 with 2, 1, 2, 1 entries split in two blocks of three entries: rows 0-1 and
+    /// 2-3. A particle's home is the block of its first entry: 3 is a partner in row 0
+    /// (home 0) although its own row is in block 1; 4 first appears in row 2 (home 1); 5 is
+    /// in no entry.
+    #[test]
+    fn thread_split_balances_entries_and_homes_particles_at_their_first_entry() {
+        let offsets = [0, 2, 3, 5, 6, 6, 6];
+        let partners = [1, 3, 2, 4, 3, 4];
+        let split = ThreadSplit::new(&offsets, &partners, 2);
+        assert_eq!(split.threads(), 2);
+        assert_eq!((split.rows(0), split.rows(1)), (0..2, 2..6));
+        let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
+        assert_eq!(homes, [0, 0, 0, 0, 1, u8::MAX]);
+        assert!(split.is_home(3, 0) && !split.is_home(3, 1) && split.is_home(4, 1));
     }
 
     #[test]
