@@ -302,16 +302,15 @@ where
             b.torques.clear();
             b.torques.extend_from_slice(torque);
         }
-        let mut jobs = Vec::with_capacity(split.threads());
+        // Block 0 adds into the force columns themselves, block t > 0 into its copies.
         first.later.clear();
-        jobs.push((0, Sink::new(f, torque, &mut first.later)));
+        let mut sinks = vec![Sink::new(f, torque, &mut first.later)];
         for b in others.iter_mut() {
             b.later.clear();
-            let t = jobs.len();
-            jobs.push((t, Sink::new(&mut b.forces, &mut b.torques, &mut b.later)));
+            sinks.push(Sink::new(&mut b.forces, &mut b.torques, &mut b.later));
         }
-        let mut blocks = Vec::with_capacity(jobs.len());
-        for (t, sink) in jobs {
+        let mut blocks = Vec::with_capacity(sinks.len());
+        for (t, sink) in sinks.into_iter().enumerate() {
             let rows = split.rows(t);
             let len = (offsets[rows.end] - offsets[rows.start]) * history_len;
             let (mine, rest) = std::mem::take(&mut history).split_at_mut(len);
