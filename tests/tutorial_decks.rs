@@ -171,7 +171,7 @@ mod beds {
         (
             "in.packing",
             "ke_50000",
-            "jammed growth phase: LIGGGHTS's kinetic energy keeps rising after step 31000, wetdem's decays",
+            "jammed growth phase: LIGGGHTS loses contacts whose grown radii outreach the neighbour bins it sized at set-up, and its kinetic energy keeps rising; wetdem keeps them and decays as LIGGGHTS does with an 8 mm skin (tests/regression/packing_growth)",
         ),
         (
             "heatTransfer_1/in.heatGran",
