@@ -431,8 +431,9 @@ where
     }
 
     /// A contact within the interaction range but not touching: the `surfacesClose` hooks
-    /// (normal, cohesion, tangential, rolling). Returns the forces if the cohesion model
-    /// produced any.
+    /// of the normal, tangential and rolling models (each resets its own history), then the
+    /// cohesion model's if it can act across the gap. Returns the forces if the cohesion
+    /// model produced any.
     #[inline(always)]
     pub fn close(
         &self,
@@ -440,13 +441,23 @@ where
         history: &mut [f64],
         scratch: &mut C::Scratch,
     ) -> Option<Forces> {
-        let (hn, hc, ht, hr) = Self::split(history);
-        self.normal.close(hn);
+        self.close_without_cohesion(history);
+        let (_, hc, _, _) = Self::split(history);
+        if !self.cohesion.acts_across_gap(hc) {
+            return None;
+        }
         let mut acc = Forces::default();
         let has_force = self.cohesion.close(c, hc, scratch, &mut acc);
+        has_force.then_some(acc)
+    }
+
+    /// The `surfacesClose` hooks of the normal, tangential and rolling models.
+    #[inline(always)]
+    fn close_without_cohesion(&self, history: &mut [f64]) {
+        let (hn, _, ht, hr) = Self::split(history);
+        self.normal.close(hn);
         self.tangential.close(ht);
         self.rolling.close(hr);
-        has_force.then_some(acc)
     }
 
     /// `m* = m_i m_j / (m_i + m_j)`; a frozen partner counts as infinitely heavy, so
@@ -495,6 +506,12 @@ where
         if !touching {
             let f = self.range_factor;
             if !(f > 1.0 && rsq < f * f * radsum * radsum) {
+                return None;
+            }
+            // Nothing acts across the gap (no bridge): no kinematics needed.
+            let (_, hc, _, _) = Self::split(history);
+            if !self.cohesion.acts_across_gap(hc) {
+                self.close_without_cohesion(history);
                 return None;
             }
         }

@@ -90,6 +90,12 @@ impl CohesionModel for Easo {
         BridgeScratch::begin(particles)
     }
 
+    /// Only a bridge formed on contact acts across the gap.
+    #[inline(always)]
+    fn acts_across_gap(&self, history: &[f64]) -> bool {
+        bridge_exists(history[0])
+    }
+
     /// Contact forms (or keeps) the bridge and applies the force at `s = 0`.
     fn touching(
         &self,
@@ -111,7 +117,8 @@ impl CohesionModel for Easo {
     }
 
     /// A bridge formed on contact acts across the gap until it ruptures; then its liquid
-    /// is redistributed ([`BridgeScratch::rupture`]). No bridge forms without contact.
+    /// is redistributed ([`BridgeScratch::rupture`]). No bridge forms without contact
+    /// (the pair loop only calls this for a pair with a bridge, see `acts_across_gap`).
     fn close(
         &self,
         c: &Contact,
@@ -119,9 +126,6 @@ impl CohesionModel for Easo {
         s: &mut BridgeScratch,
         acc: &mut Forces,
     ) -> bool {
-        if !bridge_exists(history[0]) {
-            return false;
-        }
         let gap = c.r - (c.radi + c.radj);
         let (vi, vj) = bridge_volumes(c, s);
         let bridge = vi + vj;

@@ -71,6 +71,14 @@ pub trait CohesionModel: Send + Sync + 'static {
         acc: &mut Forces,
     );
 
+    /// Whether [`Self::close`] can act on a pair within range but not touching whose
+    /// history is `history`; when false the pair loop skips the pair's kinematics and
+    /// `close` (so `close` must then neither add a force nor change any state).
+    #[inline(always)]
+    fn acts_across_gap(&self, _history: &[f64]) -> bool {
+        true
+    }
+
     /// A contact within range but not touching (`δ < 0`; only called when
     /// `range_factor() > 1`). The record holds the geometry and kinematics of the surface
     /// model (`deltan` < 0 is minus the gap) but no normal-model values. Returns whether a

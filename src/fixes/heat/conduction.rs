@@ -24,7 +24,7 @@ pub const PAIR_MIN_CONDUCTIVITY: f64 = 1e-6;
 pub const WALL_MIN_CONDUCTIVITY: f64 = 1e-12;
 
 /// `4 k_i k_j / (k_i + k_j) * sqrt(A)` (W/K), evaluated left to right as LIGGGHTS does.
-#[inline]
+#[inline(always)]
 pub fn transfer_coefficient(ki: f64, kj: f64, area: f64) -> f64 {
     4.0 * ki * kj / (ki + kj) * area.sqrt()
 }
@@ -36,7 +36,7 @@ pub fn transfer_coefficient(ki: f64, kj: f64, area: f64) -> f64 {
 /// * `constant A`: A;
 /// * `projection`: `π max(ri, rj)²` — the manual says the smaller radius, LIGGGHTS 3.8 uses
 ///   the larger one (measured; docs/dev/liggghts-behaviour.md section 16).
-#[inline]
+#[inline(always)]
 pub fn pair_area(mode: ContactArea, ri: f64, rj: f64, r: f64) -> f64 {
     match mode {
         ContactArea::Overlap => {

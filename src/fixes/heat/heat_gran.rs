@@ -28,9 +28,11 @@ use super::{
     WALL_COEFFICIENT, WALL_TEMP,
 };
 use crate::contact::kernel::pair_delta;
+use crate::contact::pair_list::PairList;
 use crate::contact::wall::ContactArea;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
+use crate::engine::domain::Domain;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::global_properties::{GlobalProperty, GlobalValue};
 use crate::engine::particles::{Particles, Vec3};
@@ -59,6 +61,8 @@ pub struct HeatGran {
     /// `area_correction yes`: overlap factors per type pair (row-major).
     overlap_ratio: Vec<f64>,
     ntypes: usize,
+    /// The touching pairs of the step's conduction pass (reused from step to step).
+    touching: Vec<(u32, u32)>,
 }
 
 /// `heat/gran/conduction`.
@@ -169,6 +173,7 @@ fn new(
         capacity: Vec::new(),
         overlap_ratio: Vec::new(),
         ntypes: 0,
+        touching: Vec::new(),
     }))
 }
 
@@ -189,6 +194,7 @@ impl HeatGran {
     /// `del = x_i - x_j` (m) and its contact area (m²); None unless the pair touches
     /// (`r² < (R_i+R_j)²`) and one of them is in the group (step 2 of the module
     /// documentation).
+    #[inline(always)]
     fn pair_flow(
         &self,
         p: &Particles,
@@ -222,8 +228,28 @@ impl HeatGran {
         Some(((temp[j] - temp[i]) * hc, area))
     }
 
+    /// The touching pairs of the list in which one particle is in the group, in list order,
+    /// into `self.touching` (the same test as [`Self::pair_flow`]). Branch-free: in a bed
+    /// where most listed pairs are apart, a branch per pair would mostly be mispredicted.
+    fn find_touching(&mut self, pairs: &PairList, p: &Particles, domain: &Domain) {
+        self.touching.resize(pairs.len(), (0, 0));
+        let mut n = 0;
+        for i in 0..pairs.owners() {
+            let (xi, ri, in_i) = (p.x[i], p.radius[i], p.mask[i] & self.group_bit != 0);
+            for &j in pairs.partners_of(i) {
+                let del = pair_delta(domain, &xi, &p.x[j]);
+                let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
+                let radsum = ri + p.radius[j];
+                let in_group = in_i | (p.mask[j] & self.group_bit != 0);
+                self.touching[n] = (i as u32, j as u32);
+                n += (in_group & (rsq < radsum * radsum)) as usize;
+            }
+        }
+        self.touching.truncate(n);
+    }
+
     /// The conduction pass over the pair list (step 2 of the module documentation).
-    fn conduct(&self, ctx: &mut StepContext) {
+    fn conduct(&mut self, ctx: &mut StepContext) {
         let Some(pairs) = ctx.pairs else { return };
         let p = &mut *ctx.particles;
         let mut flux = p.properties.take(HEAT_FLUX);
@@ -238,27 +264,26 @@ impl HeatGran {
             area.fill(0.0);
             count.fill(0.0);
         }
+        self.find_touching(pairs, p, ctx.domain);
         let temp = values(p, TEMP);
-        for i in 0..pairs.owners() {
-            for k in pairs.range_of(i) {
-                let j = pairs.partner(k);
-                let del = pair_delta(ctx.domain, &p.x[i], &p.x[j]);
-                let Some((q, area)) = self.pair_flow(p, temp, i, j, &del) else {
-                    continue;
-                };
-                flux[i] += q;
-                flux[j] -= q;
-                for (d, c) in [del.x, del.y, del.z].into_iter().enumerate() {
-                    let half = 0.5 * (q * c);
-                    directional[3 * i + d] += half;
-                    directional[3 * j + d] += half;
-                }
-                if let Some((areas, counts)) = contact.as_mut() {
-                    areas[i] += area;
-                    counts[i] += 1.0;
-                    areas[j] += area;
-                    counts[j] += 1.0;
-                }
+        for &(i, j) in &self.touching {
+            let (i, j) = (i as usize, j as usize);
+            let del = pair_delta(ctx.domain, &p.x[i], &p.x[j]);
+            let Some((q, area)) = self.pair_flow(p, temp, i, j, &del) else {
+                continue;
+            };
+            flux[i] += q;
+            flux[j] -= q;
+            for (d, c) in [del.x, del.y, del.z].into_iter().enumerate() {
+                let half = 0.5 * (q * c);
+                directional[3 * i + d] += half;
+                directional[3 * j + d] += half;
+            }
+            if let Some((areas, counts)) = contact.as_mut() {
+                areas[i] += area;
+                counts[i] += 1.0;
+                areas[j] += area;
+                counts[j] += 1.0;
             }
         }
         p.properties.put(HEAT_FLUX, flux);
