@@ -31,7 +31,13 @@ fn seed_decks() -> Vec<String> {
     decks
 }
 
+/// Runs `text` in `--check` mode from a scratch directory: the mutated decks still hold
+/// commands that write files (`write_data`, `dump`, ...), which must not land in the
+/// source tree.
 fn check(text: &str) {
+    static SCRATCH: std::sync::OnceLock<tempfile::TempDir> = std::sync::OnceLock::new();
+    let dir = SCRATCH.get_or_init(|| tempfile::tempdir().expect("a scratch directory"));
+    std::env::set_current_dir(dir.path()).expect("the scratch directory is usable");
     let mut session = Session::new(Mode::Check, Console::silent());
     session.check_command_limit = 5_000;
     session.run_text("fuzz.deck", text.to_string());

@@ -26,7 +26,7 @@
 //!
 //! [`HistorySlot::Antisymmetric`]: super::HistorySlot::Antisymmetric
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 use std::ops::Range;
 
 use super::kernel::pair_delta;
@@ -171,7 +171,7 @@ impl PairList {
         domain: &Domain,
     ) {
         let n = particles.len();
-        let old: HashMap<[i64; 2], usize> = self
+        let old: FxHashMap<[i64; 2], usize> = self
             .ids
             .iter()
             .enumerate()
