@@ -227,9 +227,14 @@ impl PairList {
                 };
             }
         }
-        self.owner = (0..n)
-            .flat_map(|i| std::iter::repeat_n(i, offsets[i + 1] - offsets[i]))
-            .collect();
+        // At its exact size: a collected flattened iterator would grow by doubling.
+        self.owner.clear();
+        self.owner.shrink_to(total);
+        self.owner.reserve_exact(total);
+        for i in 0..n {
+            let row = offsets[i + 1] - offsets[i];
+            self.owner.extend(std::iter::repeat_n(i, row));
+        }
         self.split = None;
         self.offsets = offsets;
         self.partners = partners;

@@ -6,7 +6,7 @@
 use super::spec::ModelSpec;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
-use crate::engine::particles::{Particles, Vec3};
+use crate::engine::particles::{gather_rows, Particles, Vec3};
 
 /// The geometry of a primitive wall. Axes are 0 = x, 1 = y, 2 = z.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -294,11 +294,7 @@ impl WallHistory {
     /// Rearranges so that new index k holds old index `order[k]`, like `Particles::reorder`
     /// (also for deletion: `order` lists the kept particles).
     pub fn reorder(&mut self, order: &[usize]) {
-        let w = self.width;
-        self.values = order
-            .iter()
-            .flat_map(|&i| self.values[i * w..(i + 1) * w].iter().copied())
-            .collect();
+        self.values = gather_rows(&self.values, self.width, order);
     }
 
     /// The history of particle `i`.
