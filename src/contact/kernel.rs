@@ -93,6 +93,65 @@ impl Geometry {
     }
 }
 
+/// The partners of one particle's chunk of up to [`ROW_CHUNK`] entries that lie within the
+/// interaction range, with their [`Geometry`], compacted in entry order (structure of
+/// arrays): the square roots and divisions of the selected partners compile to packed
+/// instructions (`sqrtpd`, `divpd`, which round as the scalar ones do), and a candidate
+/// out of range costs none of them (the settle and heat_liquid bench decks: most candidates
+/// of a falling bed are apart).
+#[derive(Clone, Copy)]
+struct ChunkGeometry {
+    /// The number of selected partners; selected partner s has the entry index `k[s]` in
+    /// its chunk and the particle index `j[s]` (written only when selecting; otherwise
+    /// every entry is selected, s = k).
+    selected: usize,
+    k: [usize; ROW_CHUNK],
+    j: [usize; ROW_CHUNK],
+    dx: [f64; ROW_CHUNK],
+    dy: [f64; ROW_CHUNK],
+    dz: [f64; ROW_CHUNK],
+    rsq: [f64; ROW_CHUNK],
+    r: [f64; ROW_CHUNK],
+    rinv: [f64; ROW_CHUNK],
+}
+
+impl Default for ChunkGeometry {
+    fn default() -> Self {
+        let zero = [0.0; ROW_CHUNK];
+        ChunkGeometry {
+            selected: 0,
+            k: [0; ROW_CHUNK],
+            j: [0; ROW_CHUNK],
+            dx: zero,
+            dy: zero,
+            dz: zero,
+            rsq: zero,
+            r: zero,
+            rinv: zero,
+        }
+    }
+}
+
+impl ChunkGeometry {
+    /// The indices `0..selected`, bounded by [`ROW_CHUNK`] so that the compiler drops the
+    /// bounds checks of [`ChunkGeometry::get`].
+    #[inline(always)]
+    fn selection(&self) -> Range<usize> {
+        0..self.selected.min(ROW_CHUNK)
+    }
+
+    /// The geometry of selected partner s.
+    #[inline(always)]
+    fn get(&self, s: usize) -> Geometry {
+        Geometry {
+            delta: Vec3::new(self.dx[s], self.dy[s], self.dz[s]),
+            rsq: self.rsq[s],
+            r: self.r[s],
+            rinv: self.rinv[s],
+        }
+    }
+}
+
 /// The particle columns the pair loop reads, each sliced to the number of particles, so
 /// that the compiler sees equal lengths: one bounds check of a partner index then covers
 /// every column (about 40 instructions per contact fewer than indexing the vectors).
@@ -285,6 +344,7 @@ where
         step: Step,
     ) {
         let threads = rayon::current_num_threads();
+        let select = Self::selects(pairs);
         let ParallelParts {
             offsets,
             partners,
@@ -317,20 +377,24 @@ where
             history = rest;
             blocks.push((rows, mine, sink.homed(split, t)));
         }
-        blocks.into_par_iter().for_each(|(rows, hist, mut sink)| {
-            let mut scratch = C::Scratch::default();
-            self.rows(
-                &view,
-                domain,
-                offsets,
-                partners,
-                rows,
-                hist,
-                &mut scratch,
-                step,
-                &mut sink,
-            );
-        });
+        let interacting = blocks
+            .into_par_iter()
+            .map(|(rows, hist, mut sink)| {
+                let mut scratch = C::Scratch::default();
+                self.rows(
+                    &view,
+                    domain,
+                    offsets,
+                    partners,
+                    rows,
+                    hist,
+                    &mut scratch,
+                    step,
+                    select,
+                    &mut sink,
+                )
+            })
+            .sum();
         let (_, f, torque) = View::split(p);
         for (t, b) in others.iter().enumerate() {
             for x in 0..f.len() {
@@ -346,11 +410,13 @@ where
                 torque[x] += dt;
             }
         }
+        pairs.set_interacting(interacting);
     }
 
     /// The contacts of the rows `rows` (their histories `history`, in entry order), each row
-    /// in chunks of [`ROW_CHUNK`] partners whose [`Geometry`] is computed first; every
-    /// contribution goes to `sink` in entry order.
+    /// in chunks of [`ROW_CHUNK`] partners whose [`Geometry`] is computed first, of those in
+    /// the interaction range if `select` (see [`Kernel::selects`]); every contribution goes
+    /// to `sink` in entry order. Returns the number of entries that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn rows(
@@ -363,11 +429,41 @@ where
         history: &mut [f64],
         scratch: &mut C::Scratch,
         step: Step,
+        select: bool,
         sink: &mut Sink,
-    ) {
-        // Entry k's history is the k-th chunk of HISTORY_LEN values (none if 0).
-        let mut histories = history.chunks_exact_mut(Self::HISTORY_LEN.max(1));
-        let mut geometry = [Geometry::default(); ROW_CHUNK];
+    ) -> usize {
+        if select {
+            self.rows_with::<true>(
+                view, domain, offsets, partners, rows, history, scratch, step, sink,
+            )
+        } else {
+            self.rows_with::<false>(
+                view, domain, offsets, partners, rows, history, scratch, step, sink,
+            )
+        }
+    }
+
+    /// [`Kernel::rows`] with the choice of loop fixed at compile time.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn rows_with<const SELECT: bool>(
+        &self,
+        view: &View,
+        domain: &Domain,
+        offsets: &[usize],
+        partners: &[usize],
+        rows: Range<usize>,
+        history: &mut [f64],
+        scratch: &mut C::Scratch,
+        step: Step,
+        sink: &mut Sink,
+    ) -> usize {
+        // Entry e's history is the e-th chunk of HISTORY_LEN values (none if 0).
+        let hl = Self::HISTORY_LEN;
+        let ff = self.range_factor * self.range_factor;
+        let mut geometry = ChunkGeometry::default();
+        let mut entry = 0;
+        let mut interacting = 0;
         for i in rows {
             let row = &partners[offsets[i]..offsets[i + 1]];
             if row.is_empty() {
@@ -379,14 +475,18 @@ where
             let owned = sink.in_place(i);
             let (mut fi, mut ti) = sink.get(i);
             for chunk in row.chunks(ROW_CHUNK) {
-                Self::row_geometry(&mut geometry, domain, view.x, i, chunk);
-                for (&j, geometry) in chunk.iter().zip(&geometry) {
-                    let hist: &mut [f64] = if Self::HISTORY_LEN == 0 {
-                        &mut []
+                Self::row_geometry::<SELECT>(&mut geometry, domain, view, ff, i, chunk);
+                for s in geometry.selection() {
+                    let g = geometry.get(s);
+                    let (k, j) = if SELECT {
+                        (geometry.k[s], geometry.j[s])
                     } else {
-                        histories.next().expect("one history per entry")
+                        (s, chunk[s])
                     };
-                    if let Some(acc) = self.pair(view, i, j, geometry, hist, scratch, step) {
+                    let e = entry + k;
+                    let hist = &mut history[e * hl..(e + 1) * hl];
+                    if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+                        interacting += 1;
                         if owned {
                             fi += acc.fi;
                             ti += acc.ti;
@@ -396,11 +496,25 @@ where
                         sink.add(j, acc.fj, acc.tj);
                     }
                 }
+                entry += chunk.len();
             }
             if owned {
                 sink.set(i, fi, ti);
             }
         }
+        interacting
+    }
+
+    /// Whether a force pass over `pairs` selects the partners in the interaction range
+    /// before computing their square roots ([`ChunkGeometry`]): when fewer than 3/4 of the
+    /// entries produced forces at the last pass. Either way the results are the same (a
+    /// partner out of range contributes nothing and keeps its history). Selecting costs
+    /// instructions per candidate, which a bed whose candidates all touch does not win back
+    /// (dense bench deck, N = 1000: 7 % more instructions), and saves the square roots and
+    /// the mispredicted touching tests of the candidates apart, which a falling bed does
+    /// (settle, N = 10 000, 3000 steps: loop time 1.44 s -> 1.09 s).
+    fn selects(pairs: &PairList) -> bool {
+        4 * pairs.interacting() < 3 * pairs.len()
     }
 
     #[inline(always)]
@@ -552,27 +666,49 @@ where
     }
 
     /// The geometries of particle i against the partners `js` (at most [`ROW_CHUNK`]) into
-    /// `out[..js.len()]`, in three passes so that the square roots and divisions of the
-    /// chunk are independent; `out` is reused from chunk to chunk (not cleared).
+    /// `out`: the separations of all, then the selection of those within the interaction
+    /// range, `r² < ff · radsum · radsum` with `ff = f²` of the range factor f ≥ 1 (for
+    /// f = 1 the touching test of [`Kernel::pair`], for f > 1 its "near" test, whose bound is
+    /// never below the touching one since rounding is monotonic), chosen without branches,
+    /// then their square roots and divisions in passes of their own; `out` is reused from
+    /// chunk to chunk.
     #[inline(always)]
-    fn row_geometry(
-        out: &mut [Geometry; ROW_CHUNK],
+    fn row_geometry<const SELECT: bool>(
+        out: &mut ChunkGeometry,
         domain: &Domain,
-        x: &[Vec3],
+        view: &View,
+        ff: f64,
         i: usize,
         js: &[usize],
     ) {
-        for (g, &j) in out.iter_mut().zip(js) {
-            let d = pair_delta(domain, &x[i], &x[j]);
-            g.delta = d;
-            g.rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+        let ri = view.radius[i];
+        let mut n = 0;
+        for (k, &j) in js.iter().enumerate() {
+            let d = pair_delta(domain, &view.x[i], &view.x[j]);
+            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+            // Written at the next free place whether selected or not (no branch); only
+            // a selected partner advances n past it.
+            if SELECT {
+                out.k[n] = k;
+                out.j[n] = j;
+            }
+            out.dx[n] = d.x;
+            out.dy[n] = d.y;
+            out.dz[n] = d.z;
+            out.rsq[n] = rsq;
+            n += if SELECT {
+                let radsum = ri + view.radius[j];
+                (rsq < ff * radsum * radsum) as usize
+            } else {
+                1
+            };
         }
-        let n = js.len();
-        for g in &mut out[..n] {
-            g.r = g.rsq.sqrt();
+        out.selected = n;
+        for (r, &rsq) in out.r[..n].iter_mut().zip(&out.rsq[..n]) {
+            *r = rsq.sqrt();
         }
-        for g in &mut out[..n] {
-            g.rinv = 1.0 / g.r;
+        for (rinv, &r) in out.rinv[..n].iter_mut().zip(&out.r[..n]) {
+            *rinv = 1.0 / r;
         }
     }
 
@@ -698,13 +834,14 @@ where
             return;
         }
         let mut scratch = self.cohesion.begin(p);
+        let select = Self::selects(pairs);
         let (offsets, partners, history, h) = pairs.parts_mut();
         assert_eq!(h, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
         let mut later = Vec::new();
         let mut sink = Sink::new(f, torque, &mut later);
         let rows = 0..offsets.len() - 1;
-        self.rows(
+        let interacting = self.rows(
             &view,
             domain,
             offsets,
@@ -713,8 +850,10 @@ where
             history,
             &mut scratch,
             step,
+            select,
             &mut sink,
         );
+        pairs.set_interacting(interacting);
         self.cohesion.end(scratch, p);
     }
 

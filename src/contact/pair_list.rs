@@ -52,6 +52,9 @@ pub struct PairList {
     /// The parallel force loop's per-block buffers, kept between steps so that they are
     /// not allocated and page-faulted in at every step.
     buffers: Vec<BlockBuffers>,
+    /// The number of entries that produced forces at the last force pass, a statistic by
+    /// which the kernel chooses its loop (`Kernel::selects`); kept across rebuilds.
+    interacting: usize,
 }
 
 impl PairList {
@@ -69,7 +72,19 @@ impl PairList {
             owner: Vec::new(),
             split: None,
             buffers: Vec::new(),
+            interacting: 0,
         }
+    }
+
+    /// The number of entries that produced forces at the last force pass (0 before the
+    /// first).
+    pub fn interacting(&self) -> usize {
+        self.interacting
+    }
+
+    /// Records the number of entries that produced forces at a force pass.
+    pub fn set_interacting(&mut self, n: usize) {
+        self.interacting = n;
     }
 
     /// History doubles per pair.
