@@ -8,7 +8,7 @@
 
 use super::cohesion::CohesionModel;
 use super::normal::NormalModel;
-use super::pair_list::{PairList, ParallelParts, ThreadSplit};
+use super::pair_list::{PairList, ParallelParts, SerialParts, ThreadSplit};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
 use super::spec::ModelSpec;
@@ -211,6 +211,38 @@ impl<'a> View<'a> {
     }
 }
 
+/// The per-entry state a block of rows updates: the histories (`HISTORY_LEN` values per
+/// entry) and, if the pair list records it, whether each entry touches
+/// ([`PairList::touching`]).
+struct EntryState<'a> {
+    history: &'a mut [f64],
+    touching: Option<&'a mut [bool]>,
+}
+
+impl<'a> EntryState<'a> {
+    /// This state split after its first `entries` entries.
+    fn split_at(self, entries: usize, history_len: usize) -> (Self, Self) {
+        let (h0, h1) = self.history.split_at_mut(entries * history_len);
+        let (t0, t1) = match self.touching {
+            Some(t) => {
+                let (t0, t1) = t.split_at_mut(entries);
+                (Some(t0), Some(t1))
+            }
+            None => (None, None),
+        };
+        (
+            EntryState {
+                history: h0,
+                touching: t0,
+            },
+            EntryState {
+                history: h1,
+                touching: t1,
+            },
+        )
+    }
+}
+
 /// Where a block of rows adds its force and torque contributions: in place into `f`,
 /// `torque` for the particles it keeps (all of them, or with a [`ThreadSplit`] those whose
 /// home block it is), the others appended to `later` in order.
@@ -348,11 +380,13 @@ where
         let ParallelParts {
             offsets,
             partners,
-            mut history,
+            history,
             history_len,
+            touching,
             split,
             buffers,
         } = pairs.parallel_parts(threads);
+        let mut state = EntryState { history, touching };
         assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
         let (first, others) = buffers.split_first_mut().expect("one buffer per block");
@@ -372,14 +406,14 @@ where
         let mut blocks = Vec::with_capacity(sinks.len());
         for (t, sink) in sinks.into_iter().enumerate() {
             let rows = split.rows(t);
-            let len = (offsets[rows.end] - offsets[rows.start]) * history_len;
-            let (mine, rest) = std::mem::take(&mut history).split_at_mut(len);
-            history = rest;
+            let entries = offsets[rows.end] - offsets[rows.start];
+            let (mine, rest) = state.split_at(entries, history_len);
+            state = rest;
             blocks.push((rows, mine, sink.homed(split, t)));
         }
         let interacting = blocks
             .into_par_iter()
-            .map(|(rows, hist, mut sink)| {
+            .map(|(rows, state, mut sink)| {
                 let mut scratch = C::Scratch::default();
                 self.rows(
                     &view,
@@ -387,7 +421,7 @@ where
                     offsets,
                     partners,
                     rows,
-                    hist,
+                    state,
                     &mut scratch,
                     step,
                     select,
@@ -413,7 +447,7 @@ where
         pairs.set_interacting(interacting);
     }
 
-    /// The contacts of the rows `rows` (their histories `history`, in entry order), each row
+    /// The contacts of the rows `rows` (their entries' `state`, in entry order), each row
     /// in chunks of [`ROW_CHUNK`] partners whose [`Geometry`] is computed first, of those in
     /// the interaction range if `select` (see [`Kernel::selects`]); every contribution goes
     /// to `sink` in entry order. Returns the number of entries that produced forces.
@@ -426,7 +460,7 @@ where
         offsets: &[usize],
         partners: &[usize],
         rows: Range<usize>,
-        history: &mut [f64],
+        state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
         select: bool,
@@ -434,11 +468,11 @@ where
     ) -> usize {
         if select {
             self.rows_with::<true>(
-                view, domain, offsets, partners, rows, history, scratch, step, sink,
+                view, domain, offsets, partners, rows, state, scratch, step, sink,
             )
         } else {
             self.rows_with::<false>(
-                view, domain, offsets, partners, rows, history, scratch, step, sink,
+                view, domain, offsets, partners, rows, state, scratch, step, sink,
             )
         }
     }
@@ -453,11 +487,19 @@ where
         offsets: &[usize],
         partners: &[usize],
         rows: Range<usize>,
-        history: &mut [f64],
+        state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
         sink: &mut Sink,
     ) -> usize {
+        let EntryState {
+            history,
+            mut touching,
+        } = state;
+        // An entry out of range is not visited: it does not touch.
+        if let Some(t) = touching.as_deref_mut() {
+            t.fill(false);
+        }
         // Entry e's history is the e-th chunk of HISTORY_LEN values (none if 0).
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
@@ -485,6 +527,11 @@ where
                     };
                     let e = entry + k;
                     let hist = &mut history[e * hl..(e + 1) * hl];
+                    if let Some(t) = touching.as_deref_mut() {
+                        // The contact test of `pair` (doc 1.4).
+                        let radsum = view.radius[i] + view.radius[j];
+                        t[e] = g.rsq < radsum * radsum;
+                    }
                     if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
                         interacting += 1;
                         if owned {
@@ -835,8 +882,14 @@ where
         }
         let mut scratch = self.cohesion.begin(p);
         let select = Self::selects(pairs);
-        let (offsets, partners, history, h) = pairs.parts_mut();
-        assert_eq!(h, Self::HISTORY_LEN);
+        let SerialParts {
+            offsets,
+            partners,
+            history,
+            history_len,
+            touching,
+        } = pairs.parts_mut();
+        assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
         let mut later = Vec::new();
         let mut sink = Sink::new(f, torque, &mut later);
@@ -847,7 +900,7 @@ where
             offsets,
             partners,
             rows,
-            history,
+            EntryState { history, touching },
             &mut scratch,
             step,
             select,

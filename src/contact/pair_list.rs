@@ -44,8 +44,6 @@ pub struct PairList {
     partners: Vec<usize>,
     ids: Vec<[i64; 2]>,
     history: Vec<f64>,
-    /// The owner i of each entry (the CSR row), for loops over entries.
-    owner: Vec<usize>,
     /// The split of the rows among threads for the parallel force loop, made on first
     /// use after each rebuild (see [`ThreadSplit`]).
     split: Option<ThreadSplit>,
@@ -55,6 +53,9 @@ pub struct PairList {
     /// The number of entries that produced forces at the last force pass, a statistic by
     /// which the kernel chooses its loop (`Kernel::selects`); kept across rebuilds.
     interacting: usize,
+    /// Per entry, whether its pair touched (`r² < (R_i+R_j)²`) at the last force pass,
+    /// kept only when a fix reads it (heat conduction, see [`PairList::record_touching`]).
+    touching: Option<Vec<bool>>,
 }
 
 impl PairList {
@@ -69,10 +70,10 @@ impl PairList {
             partners: Vec::new(),
             ids: Vec::new(),
             history: Vec::new(),
-            owner: Vec::new(),
             split: None,
             buffers: Vec::new(),
             interacting: 0,
+            touching: None,
         }
     }
 
@@ -85,6 +86,19 @@ impl PairList {
     /// Records the number of entries that produced forces at a force pass.
     pub fn set_interacting(&mut self, n: usize) {
         self.interacting = n;
+    }
+
+    /// Whether the force passes record which entries touch ([`PairList::touching`]): a
+    /// deck without a fix that reads it pays nothing for it.
+    pub fn record_touching(&mut self, on: bool) {
+        self.touching = on.then(|| vec![false; self.len()]);
+    }
+
+    /// Per entry, whether its pair touched (`r² < (R_i+R_j)²`) at the last force pass, if
+    /// recorded ([`PairList::record_touching`]). Valid between a force pass and the next
+    /// rebuild: fixes read it in post_force, after the step's pair forces.
+    pub fn touching(&self) -> Option<&[bool]> {
+        self.touching.as_deref()
     }
 
     /// History doubles per pair.
@@ -162,15 +176,16 @@ impl PairList {
             })
     }
 
-    /// The CSR arrays and the history for the force loop: `(offsets, partners, history,
-    /// history_len)`; entry k's history is `history[k*len..(k+1)*len]`.
-    pub(crate) fn parts_mut(&mut self) -> (&[usize], &[usize], &mut [f64], usize) {
-        (
-            &self.offsets,
-            &self.partners,
-            &mut self.history,
-            self.history_len,
-        )
+    /// The CSR arrays, the history and the touching record (if kept) for the serial force
+    /// loop; entry k's history is `history[k*len..(k+1)*len]`.
+    pub(crate) fn parts_mut(&mut self) -> SerialParts<'_> {
+        SerialParts {
+            offsets: &self.offsets,
+            partners: &self.partners,
+            history: &mut self.history,
+            history_len: self.history_len,
+            touching: self.touching.as_deref_mut(),
+        }
     }
 
     /// Installs a newly built list: `new_pairs` are the candidate pairs `(i, j)` (particle
@@ -242,19 +257,14 @@ impl PairList {
                 };
             }
         }
-        // At its exact size: a collected flattened iterator would grow by doubling.
-        self.owner.clear();
-        self.owner.shrink_to(total);
-        self.owner.reserve_exact(total);
-        for i in 0..n {
-            let row = offsets[i + 1] - offsets[i];
-            self.owner.extend(std::iter::repeat_n(i, row));
-        }
         self.split = None;
         self.offsets = offsets;
         self.partners = partners;
         self.ids = ids;
         self.history = history;
+        if let Some(t) = self.touching.as_mut() {
+            t.resize(total, false);
+        }
     }
 
     /// What the parallel force loop needs for `threads` threads: the row offsets, the
@@ -271,6 +281,7 @@ impl PairList {
             partners: &self.partners,
             history: &mut self.history,
             history_len: self.history_len,
+            touching: self.touching.as_deref_mut(),
             split,
             buffers: &mut self.buffers,
         }
@@ -287,6 +298,20 @@ pub(crate) struct BlockBuffers {
     pub later: Vec<(usize, Vec3, Vec3)>,
 }
 
+/// Borrowed pieces of a [`PairList`] for the serial force loop.
+pub(crate) struct SerialParts<'a> {
+    /// CSR row offsets (one row per owner).
+    pub offsets: &'a [usize],
+    /// Partner of each entry.
+    pub partners: &'a [usize],
+    /// Histories, `history_len` per entry.
+    pub history: &'a mut [f64],
+    /// History values per entry.
+    pub history_len: usize,
+    /// Whether each entry touches, if recorded.
+    pub touching: Option<&'a mut [bool]>,
+}
+
 /// Borrowed pieces of a [`PairList`] for the parallel force loop.
 pub(crate) struct ParallelParts<'a> {
     /// CSR row offsets (one row per owner).
@@ -297,6 +322,8 @@ pub(crate) struct ParallelParts<'a> {
     pub history: &'a mut [f64],
     /// History values per entry.
     pub history_len: usize,
+    /// Whether each entry touches, if recorded.
+    pub touching: Option<&'a mut [bool]>,
     /// The rows of each thread and the home thread of each particle.
     pub split: &'a ThreadSplit,
     /// One buffer set per block.

@@ -197,6 +197,13 @@ pub trait Fix: Send {
         false
     }
 
+    /// Whether this fix reads, after the pair forces, which listed pairs touch
+    /// (`PairList::touching`): the pair force passes of a run record it only if some fix
+    /// does.
+    fn reads_touching_pairs(&self) -> bool {
+        false
+    }
+
     /// The group (bit) whose particles the contact models treat as infinitely heavy
     /// (`fix freeze`), if this fix holds one.
     fn frozen_group(&self) -> Option<u32> {

@@ -297,6 +297,9 @@ impl Simulation {
             {
                 pair.list = Some(field.new_pair_list());
             }
+            if let Some(list) = pair.list.as_mut() {
+                list.record_touching(self.fixes.iter().any(|f| f.reads_touching_pairs()));
+            }
             pair.field = Some(field);
         }
         let cut = self.cut_neigh_max();

@@ -32,7 +32,6 @@ use crate::contact::pair_list::PairList;
 use crate::contact::wall::ContactArea;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
-use crate::engine::domain::Domain;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::global_properties::{GlobalProperty, GlobalValue};
 use crate::engine::particles::{Particles, Vec3};
@@ -229,20 +228,24 @@ impl HeatGran {
     }
 
     /// The touching pairs of the list in which one particle is in the group, in list order,
-    /// into `self.touching` (the same test as [`Self::pair_flow`]). Branch-free: in a bed
-    /// where most listed pairs are apart, a branch per pair would mostly be mispredicted.
-    fn find_touching(&mut self, pairs: &PairList, p: &Particles, domain: &Domain) {
+    /// into `self.touching`, as the step's pair force pass recorded them (the same test as
+    /// [`Self::pair_flow`]). Branch-free: in a bed where most listed pairs are apart, a
+    /// branch per pair would mostly be mispredicted.
+    fn find_touching(&mut self, pairs: &PairList, p: &Particles) {
+        let touches = pairs
+            .touching()
+            .expect("recorded, since this fix reads touching pairs");
         self.touching.resize(pairs.len(), (0, 0));
         let mut n = 0;
         for i in 0..pairs.owners() {
-            let (xi, ri, in_i) = (p.x[i], p.radius[i], p.mask[i] & self.group_bit != 0);
-            for &j in pairs.partners_of(i) {
-                let del = pair_delta(domain, &xi, &p.x[j]);
-                let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
-                let radsum = ri + p.radius[j];
-                let in_group = in_i | (p.mask[j] & self.group_bit != 0);
+            let in_i = p.mask[i] & self.group_bit != 0;
+            let entries = pairs.range_of(i);
+            for (&j, &touch) in pairs.partners_of(i).iter().zip(&touches[entries]) {
+                // Short-circuit: in a row whose owner is in the group (every row for
+                // group all) the partner's mask is not read.
+                let in_group = in_i || p.mask[j] & self.group_bit != 0;
                 self.touching[n] = (i as u32, j as u32);
-                n += (in_group & (rsq < radsum * radsum)) as usize;
+                n += (in_group & touch) as usize;
             }
         }
         self.touching.truncate(n);
@@ -264,7 +267,7 @@ impl HeatGran {
             area.fill(0.0);
             count.fill(0.0);
         }
-        self.find_touching(pairs, p, ctx.domain);
+        self.find_touching(pairs, p);
         let temp = values(p, TEMP);
         for &(i, j) in &self.touching {
             let (i, j) = (i as usize, j as usize);
@@ -347,6 +350,10 @@ impl Fix for HeatGran {
         };
         self.ntypes = n;
         Ok(())
+    }
+
+    fn reads_touching_pairs(&self) -> bool {
+        true
     }
 
     /// LIGGGHTS's heat fixes have no set-up action: no flux is computed before the first
