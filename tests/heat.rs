@@ -43,6 +43,67 @@ fn printed(run: &common::Run, name: &str) -> Vec<f64> {
         .collect()
 }
 
+/// The heat capacities `C = m c_p` (J/K) of the two spheres of
+/// [`two_fixed_spheres_relax_exponentially`] and their relaxation rate `λ` (1/s).
+struct TwoSpheres {
+    c1: f64,
+    c2: f64,
+    lambda: f64,
+}
+
+impl TwoSpheres {
+    fn new() -> Self {
+        let (r1, r2, d) = (0.005_f64, 0.004_f64, 0.0088_f64);
+        let c1 = 4.0 / 3.0 * PI * r1.powi(3) * 2500.0 * 500.0;
+        let c2 = 4.0 / 3.0 * PI * r2.powi(3) * 4000.0 * 900.0;
+        let a = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
+        let area = PI * (r1 * r1 - a * a);
+        let hc = 4.0 * 50.0 * 20.0 / 70.0 * area.sqrt();
+        let lambda = hc * (1.0 / c1 + 1.0 / c2);
+        TwoSpheres { c1, c2, lambda }
+    }
+}
+
+/// A heat fix defined after a run, followed by `run N pre no`: LIGGGHTS's manual calls this
+/// an error it does not check (run.html); wetdem warns and does the set-up the new fix
+/// needs, so the spheres of [`two_fixed_spheres_relax_exponentially`] relax by explicit
+/// Euler from the first step of the second run, `ΔT = ΔT0 (1 - λ dt)^n` (1e-9 relative, as
+/// there).
+#[test]
+fn a_fix_defined_before_run_pre_no_gets_its_set_up() {
+    let deck = format!(
+        "{HEADER}
+create_atoms 1 single -0.0044 0.0 0.0 units box
+create_atoms 2 single  0.0044 0.0 0.0 units box
+set atom 1 diameter 0.010 density 2500
+set atom 2 diameter 0.008 density 4000
+run 100
+fix heat all heat/gran/conduction initial_temperature 300.
+set atom 1 property/atom Temp 600.
+compute tmax all reduce max f_Temp[0]
+compute tmin all reduce min f_Temp[0]
+thermo_style custom step c_tmax c_tmin
+run 1000 pre no
+print \"dT = $(c_tmax-c_tmin)\"
+"
+    );
+    let run = common::deck(&deck, &[]);
+    assert!(
+        run.stderr
+            .contains("run pre no: fixes were defined or removed since the last run"),
+        "{}",
+        run.stderr
+    );
+    let dt = printed(&run, "dT");
+    let euler = 300.0 * (1.0 - TwoSpheres::new().lambda * 1e-5).powi(1000);
+    assert_eq!(dt.len(), 1);
+    assert!(
+        (dt[0] - euler).abs() <= 1e-9 * euler,
+        "dT {}, explicit Euler {euler}",
+        dt[0]
+    );
+}
+
 /// Two fixed spheres (r 5 and 4 mm, overlap 0.2 mm, types 1 and 2) relax towards the
 /// capacity-weighted mean temperature: with `C = m c_p` the difference obeys
 /// `d(ΔT)/dt = -λ ΔT`, `λ = h_c (1/C1 + 1/C2)`, `h_c = 4 k1 k2/(k1+k2) sqrt(A)` and `A` the
@@ -77,13 +138,7 @@ jump SELF loop
     let dts = printed(&run, "dT");
     let energies = printed(&run, "E");
     assert_eq!(dts.len(), 10);
-    let (r1, r2, d) = (0.005_f64, 0.004_f64, 0.0088_f64);
-    let c1 = 4.0 / 3.0 * PI * r1.powi(3) * 2500.0 * 500.0;
-    let c2 = 4.0 / 3.0 * PI * r2.powi(3) * 4000.0 * 900.0;
-    let a = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
-    let area = PI * (r1 * r1 - a * a);
-    let hc = 4.0 * 50.0 * 20.0 / 70.0 * area.sqrt();
-    let lambda = hc * (1.0 / c1 + 1.0 / c2);
+    let TwoSpheres { c1, c2, lambda } = TwoSpheres::new();
     let dt = 1e-5;
     for (k, &got) in dts.iter().enumerate() {
         let n = 10000.0 * (k + 1) as f64;

@@ -22,9 +22,6 @@ pub fn global_scalar(s: &mut Session, a: Args) -> DeckResult<()> {
     let value = a.f64(3, "value")?;
     let existing = existing_fix(s, id, "property/global")?;
     let made = property_global::define(&mut s.sim, &id.text, name, GlobalValue::Scalar(value));
-    match existing {
-        Some(k) => s.sim.fixes[k] = made,
-        None => s.sim.fixes.push(made),
-    }
+    s.sim.define_fix(existing, made);
     Ok(())
 }

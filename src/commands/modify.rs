@@ -43,10 +43,7 @@ pub fn fix(s: &mut Session, a: Args) -> DeckResult<()> {
     let existing = existing_fix(s, id, entry.name)?;
     let made =
         (entry.make)(&mut s.sim, &header, a.rest(3)).map_err(|d| d.or_expected(entry.usage))?;
-    match existing {
-        Some(k) => s.sim.fixes[k] = made,
-        None => s.sim.fixes.push(made),
-    }
+    s.sim.define_fix(existing, made);
     Ok(())
 }
 
@@ -82,7 +79,7 @@ pub fn unfix(s: &mut Session, a: Args) -> DeckResult<()> {
                 did_you_mean(&id.text, s.sim.fixes.iter().map(|f| f.id()))
             ))
         })?;
-    s.sim.fixes.remove(k);
+    s.sim.remove_fix(k);
     s.sim.global_properties.remove_fix(&id.text);
     Ok(())
 }

@@ -98,6 +98,9 @@ pub struct Simulation {
     pub sort: sort::AtomSort,
     /// Fixes in definition order (the order they act in within each stage).
     pub fixes: Vec<Box<dyn Fix>>,
+    /// Fixes were defined, replaced or removed since the last run set-up (see
+    /// [`Simulation::define_fix`]): a `run ... pre no` then does the set-up anyway.
+    pub fixes_changed: bool,
     /// Computes by ID.
     pub computes: IndexMap<String, Box<dyn Compute>>,
     /// `pair_style gran ...`, if given.
@@ -138,6 +141,7 @@ impl Default for Simulation {
             neighbor_state: NeighborState::default(),
             sort: sort::AtomSort::default(),
             fixes: Vec::new(),
+            fixes_changed: false,
             computes: IndexMap::new(),
             pair: None,
             lost_policy: run::LostPolicy::Default,
@@ -149,6 +153,22 @@ impl Default for Simulation {
 }
 
 impl Simulation {
+    /// Puts `fix` in place of fix `existing` (an index into [`Simulation::fixes`]) or after
+    /// the others. The next run initialises it in its set-up, `pre no` or not.
+    pub fn define_fix(&mut self, existing: Option<usize>, fix: Box<dyn Fix>) {
+        match existing {
+            Some(k) => self.fixes[k] = fix,
+            None => self.fixes.push(fix),
+        }
+        self.fixes_changed = true;
+    }
+
+    /// Removes fix `k` (an index into [`Simulation::fixes`]).
+    pub fn remove_fix(&mut self, k: usize) {
+        self.fixes.remove(k);
+        self.fixes_changed = true;
+    }
+
     /// Simulated time (s in SI): time at the last dt change plus steps since times dt.
     pub fn time(&self) -> f64 {
         self.time_origin + (self.step - self.time_origin_step) as f64 * self.dt

@@ -165,7 +165,14 @@ impl Simulation {
         } else if options.pre
             || self.pair_field_missing()
             || self.neighbor_state.is_stale(&self.particles)
+            || self.fixes_changed
         {
+            if !options.pre && self.fixes_changed {
+                out.warn(Diagnostic::warning(
+                    "run pre no: fixes were defined or removed since the last run; doing the \
+                     set-up they need",
+                ));
+            }
             self.setup(out, vars, timings)?;
         } else {
             // `pre no` skips the force set-up but not the output set-up (thermo header and
@@ -262,6 +269,7 @@ impl Simulation {
     /// Builds the force fields from the current material properties and initialises the
     /// fixes.
     fn prepare(&mut self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+        self.fixes_changed = false;
         let si = self.units == super::Units::Si;
         if let Some(pair) = self.pair.as_mut() {
             if !pair.coefficients_set {
