@@ -89,7 +89,7 @@ pub struct RunOptions {
 /// Wall-clock time of the parts of a run, for the summary.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Timings {
-    /// Whole loop.
+    /// The timed steps (the set-up left out, as in LIGGGHTS's "Loop time").
     pub total: Duration,
     /// Pair forces.
     pub pair: Duration,
@@ -123,7 +123,6 @@ impl Simulation {
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
     ) -> Result<RunSummary, Diagnostic> {
-        let started = Instant::now();
         let mut timings = Timings::default();
         self.run_first_step = self.step;
         self.run_last_step = self.step + options.steps as i64;
@@ -131,7 +130,6 @@ impl Simulation {
         self.lost_reported = false;
         let result = self.run_inner(options, out, vars, &mut timings);
         self.in_run = false;
-        timings.total = started.elapsed();
         result?;
         Ok(RunSummary {
             steps: options.steps,
@@ -159,9 +157,7 @@ impl Simulation {
         if options.resume && !self.neighbor_state.is_stale(&self.particles) {
             // Restarted: the fields and fixes are initialised, the forces are those stored.
             self.prepare(out)?;
-            let t = Instant::now();
             out.write(self, true, false)?;
-            timings.output += t.elapsed();
         } else if options.pre
             || self.pair_field_missing()
             || self.neighbor_state.is_stale(&self.particles)
@@ -173,16 +169,18 @@ impl Simulation {
                      set-up they need",
                 ));
             }
-            self.setup(out, vars, timings)?;
+            self.setup(out, vars)?;
         } else {
             // `pre no` skips the force set-up but not the output set-up (thermo header and
             // line, dumps due), as in LIGGGHTS.
-            let t = Instant::now();
             out.write(self, true, false)?;
-            timings.output += t.elapsed();
         }
         self.neighbor_state.builds = 0;
         self.neighbor_state.dangerous = 0;
+        // The loop time leaves out the set-up above, as LIGGGHTS's does: its neighbour
+        // build, set-up forces and first output are not timed steps (a dense deck of 1M
+        // particles spends over a second there).
+        let loop_started = Instant::now();
         for k in 0..options.steps {
             self.step += 1;
             self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
@@ -213,6 +211,7 @@ impl Simulation {
                 timings.output += t.elapsed();
             }
         }
+        timings.total = loop_started.elapsed();
         Ok(())
     }
 
@@ -246,23 +245,19 @@ impl Simulation {
         &mut self,
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
-        timings: &mut Timings,
     ) -> Result<(), Diagnostic> {
         self.prepare(out)?;
-        let t = Instant::now();
         let cut = self.cut_neigh_max();
         self.sort
             .setup(self.domain.as_ref().expect("checked by run"), cut);
         self.reneighbor(out, true)?;
-        timings.neigh += t.elapsed();
         for warning in self.stability_warnings() {
             out.warn(warning);
         }
-        self.forces(true, out, vars, timings)?;
+        // Set-up time is not reported (see `run_inner`).
+        self.forces(true, out, vars, &mut Timings::default())?;
         self.stage(Stages::NONE, true, out, vars)?;
-        let t = Instant::now();
         out.write(self, true, false)?;
-        timings.output += t.elapsed();
         Ok(())
     }
 
