@@ -504,3 +504,60 @@ fn missing_properties_are_named() {
     assert_eq!(ok.effective_youngs_modulus(2, 1), None);
     assert_eq!(ok.stress_strain_exponent(), 1.5);
 }
+
+/// The pair loop's two ways through a chunk (all partners, or first the selection of those
+/// in range, see `Kernel::selects`) give bitwise the same forces, torques, histories and
+/// touching record: one particle against 20 partners (more than a chunk of 16), every
+/// second one touching, the others apart but listed, all moving so that the shear
+/// histories grow, over three passes.
+#[test]
+fn selected_and_full_chunk_loops_agree_bitwise() {
+    let props = materials(0.5, 0.5);
+    let ff = force_field("model hertz tangential history", &props);
+    let r = 0.001;
+    let mut p = Particles::default();
+    let centre = p.push(NewParticle {
+        id: 1,
+        kind: 1,
+        x: Vec3::zeros(),
+        radius: r,
+        density: 2500.0,
+    });
+    for k in 0..20 {
+        let angle = 0.3 * k as f64;
+        let d = if k % 2 == 0 { 1.98 * r } else { 2.1 * r };
+        let i = p.push(NewParticle {
+            id: k + 2,
+            kind: 1,
+            x: Vec3::new(d * angle.cos(), d * angle.sin(), 0.1 * r * (k % 3) as f64),
+            radius: r,
+            density: 2500.0,
+        });
+        p.v[i] = Vec3::new(0.01 * angle.sin(), -0.02, 0.003 * k as f64);
+        p.omega[i] = Vec3::new(1.0, 0.5 * k as f64, -2.0);
+    }
+    let pairs: Vec<(usize, usize)> = (1..p.len()).map(|j| (centre, j)).collect();
+    let run = |interacting: usize| {
+        let mut q = p.clone();
+        let mut list = ff.new_pair_list();
+        list.rebuild(&pairs, &q, &domain());
+        list.record_touching(true);
+        let mut forces = Vec::new();
+        for _ in 0..3 {
+            list.set_interacting(interacting);
+            evaluate(ff.as_ref(), &mut q, &mut list, 1e-5, true);
+            forces.push((q.f.clone(), q.torque.clone()));
+        }
+        let histories: Vec<Vec<f64>> = (0..list.len()).map(|e| list.history(e).to_vec()).collect();
+        (forces, histories, list.touching().map(<[bool]>::to_vec))
+    };
+    let selected = run(0);
+    let full = run(pairs.len());
+    assert_eq!(selected, full);
+    let touching = selected.2.expect("recorded");
+    assert_eq!(touching, (0..20).map(|k| k % 2 == 0).collect::<Vec<_>>());
+    assert!(
+        selected.1.iter().any(|h| h.iter().any(|&v| v != 0.0)),
+        "histories grew"
+    );
+}
