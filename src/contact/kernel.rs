@@ -8,7 +8,7 @@
 
 use super::cohesion::CohesionModel;
 use super::normal::NormalModel;
-use super::pair_list::{PairList, ParallelParts, SerialParts, ThreadSplit};
+use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
 use super::spec::ModelSpec;
@@ -378,11 +378,14 @@ where
         let threads = rayon::current_num_threads();
         let select = Self::selects(pairs);
         let ParallelParts {
-            offsets,
-            partners,
-            history,
-            history_len,
-            touching,
+            list:
+                ListParts {
+                    offsets,
+                    partners,
+                    history,
+                    history_len,
+                    touching,
+                },
             split,
             buffers,
         } = pairs.parallel_parts(threads);
@@ -882,7 +885,7 @@ where
         }
         let mut scratch = self.cohesion.begin(p);
         let select = Self::selects(pairs);
-        let SerialParts {
+        let ListParts {
             offsets,
             partners,
             history,

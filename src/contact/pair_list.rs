@@ -178,8 +178,8 @@ impl PairList {
 
     /// The CSR arrays, the history and the touching record (if kept) for the serial force
     /// loop; entry k's history is `history[k*len..(k+1)*len]`.
-    pub(crate) fn parts_mut(&mut self) -> SerialParts<'_> {
-        SerialParts {
+    pub(crate) fn parts_mut(&mut self) -> ListParts<'_> {
+        ListParts {
             offsets: &self.offsets,
             partners: &self.partners,
             history: &mut self.history,
@@ -277,11 +277,13 @@ impl PairList {
         let split = self.split.as_ref().expect("made above");
         self.buffers.resize_with(threads, BlockBuffers::default);
         ParallelParts {
-            offsets: &self.offsets,
-            partners: &self.partners,
-            history: &mut self.history,
-            history_len: self.history_len,
-            touching: self.touching.as_deref_mut(),
+            list: ListParts {
+                offsets: &self.offsets,
+                partners: &self.partners,
+                history: &mut self.history,
+                history_len: self.history_len,
+                touching: self.touching.as_deref_mut(),
+            },
             split,
             buffers: &mut self.buffers,
         }
@@ -298,8 +300,8 @@ pub(crate) struct BlockBuffers {
     pub later: Vec<(usize, Vec3, Vec3)>,
 }
 
-/// Borrowed pieces of a [`PairList`] for the serial force loop.
-pub(crate) struct SerialParts<'a> {
+/// Borrowed pieces of a [`PairList`] for the force loop.
+pub(crate) struct ListParts<'a> {
     /// CSR row offsets (one row per owner).
     pub offsets: &'a [usize],
     /// Partner of each entry.
@@ -314,16 +316,8 @@ pub(crate) struct SerialParts<'a> {
 
 /// Borrowed pieces of a [`PairList`] for the parallel force loop.
 pub(crate) struct ParallelParts<'a> {
-    /// CSR row offsets (one row per owner).
-    pub offsets: &'a [usize],
-    /// Partner of each entry.
-    pub partners: &'a [usize],
-    /// Histories, `history_len` per entry.
-    pub history: &'a mut [f64],
-    /// History values per entry.
-    pub history_len: usize,
-    /// Whether each entry touches, if recorded.
-    pub touching: Option<&'a mut [bool]>,
+    /// The list's arrays.
+    pub list: ListParts<'a>,
     /// The rows of each thread and the home thread of each particle.
     pub split: &'a ThreadSplit,
     /// One buffer set per block.
