@@ -86,7 +86,7 @@ fn overlapping(s: &Session, cutoff: f64, g1: u32, g2: u32) -> Vec<bool> {
         ..s.sim.neighbor.clone()
     };
     let mut partners = vec![Vec::new(); p.len()];
-    for (i, j) in find_pairs(p, domain, &search, 0.0) {
+    for (i, j) in find_pairs(p, domain, &search, 0.0).pairs() {
         let d = pair_delta(domain, &p.x[i], &p.x[j]);
         if d.x * d.x + d.y * d.y + d.z * d.z < cutoff * cutoff {
             partners[i].push(j);

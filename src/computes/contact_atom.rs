@@ -57,9 +57,9 @@ impl Compute for ContactAtom {
             .filter(|l| l.owners() == p.len() && sim.neighbor_state.covers(&sim.neighbor, p));
         let pairs: Vec<(usize, usize)> = match list {
             Some(l) => (0..p.len())
-                .flat_map(|i| l.partners_of(i).iter().map(move |&j| (i, j)))
+                .flat_map(|i| l.partners_of(i).iter().map(move |&j| (i, j as usize)))
                 .collect(),
-            None => find_pairs(p, domain, &sim.neighbor, 1.0),
+            None => find_pairs(p, domain, &sim.neighbor, 1.0).pairs().collect(),
         };
         for (i, j) in pairs {
             let d = pair_delta(domain, &p.x[i], &p.x[j]);

@@ -461,7 +461,7 @@ where
         view: &View,
         domain: &Domain,
         offsets: &[usize],
-        partners: &[usize],
+        partners: &[u32],
         rows: Range<usize>,
         state: EntryState,
         scratch: &mut C::Scratch,
@@ -488,7 +488,7 @@ where
         view: &View,
         domain: &Domain,
         offsets: &[usize],
-        partners: &[usize],
+        partners: &[u32],
         rows: Range<usize>,
         state: EntryState,
         scratch: &mut C::Scratch,
@@ -526,7 +526,7 @@ where
                     let (k, j) = if SELECT {
                         (geometry.k[s], geometry.j[s])
                     } else {
-                        (s, chunk[s])
+                        (s, chunk[s] as usize)
                     };
                     let e = entry + k;
                     let hist = &mut history[e * hl..(e + 1) * hl];
@@ -729,11 +729,12 @@ where
         view: &View,
         ff: f64,
         i: usize,
-        js: &[usize],
+        js: &[u32],
     ) {
         let ri = view.radius[i];
         let mut n = 0;
         for (k, &j) in js.iter().enumerate() {
+            let j = j as usize;
             let d = pair_delta(domain, &view.x[i], &view.x[j]);
             let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
             // Written at the next free place whether selected or not (no branch); only
@@ -955,7 +956,6 @@ where
         p: &mut Particles,
         wall: &PrimitiveWall,
         history: &mut WallHistory,
-        near: &[usize],
         dt: f64,
         update_history: bool,
     ) {
@@ -964,18 +964,16 @@ where
             self.slots.len(),
             "the wall history was made for another contact model"
         );
-        if history.width() > 0 {
-            assert_eq!(
-                history.len(),
-                p.len(),
-                "the wall history is not aligned with the particles"
-            );
-        }
         assert!(
             wall.wall_type >= 1 && wall.wall_type as usize <= self.ntypes,
             "wall type {} outside 1..={}",
             wall.wall_type,
             self.ntypes
+        );
+        let (near, values) = history.parts_mut();
+        assert!(
+            near.last().is_none_or(|&i| i < p.len()),
+            "the wall history is not aligned with the particles"
         );
         if let Some(&i) = near
             .iter()
@@ -989,13 +987,14 @@ where
         };
         let range_gap = self.range_factor - 1.0;
         let mut scratch = self.cohesion.begin(p);
-        for &i in near {
+        let hl = Self::HISTORY_LEN;
+        for (r, &i) in near.iter().enumerate() {
             let radi = p.radius[i];
             let (gap, to_wall) = wall.resolve(&p.x[i], radi);
             if gap > wall.cutneighmax {
                 continue;
             }
-            let hist = history.row_mut(i);
+            let hist = &mut values[r * hl..(r + 1) * hl];
             if gap <= 0.0 || gap < range_gap * radi {
                 if let Some(acc) = self.wall(p, i, wall, gap, to_wall, hist, &mut scratch, step) {
                     p.f[i] += acc.fi;

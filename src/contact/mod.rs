@@ -102,9 +102,9 @@ pub trait ForceField: Send + Sync {
         PairList::new(self.history_slots().to_vec(), self.contact_range_factor())
     }
 
-    /// Zeroed wall history for `n` particles with this model's layout.
-    fn new_wall_history(&self, n: usize) -> WallHistory {
-        WallHistory::new(self.history_len(), n)
+    /// An empty wall history with this model's layout.
+    fn new_wall_history(&self) -> WallHistory {
+        WallHistory::new(self.history_len())
     }
 
     /// The pair loop (LIGGGHTS `PairGran::compute`, newton off): for every listed pair in
@@ -140,7 +140,6 @@ pub trait ForceField: Send + Sync {
         p: &mut Particles,
         wall: &PrimitiveWall,
         history: &mut WallHistory,
-        near: &[usize],
         dt: f64,
         update_history: bool,
     );

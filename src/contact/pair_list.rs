@@ -3,16 +3,19 @@
 //! `fix_contact_history.cpp`).
 //!
 //! Each candidate pair is stored once, under its owner `i` (CSR: the partners of `i` are
-//! `partners[offsets[i]..offsets[i+1]]`), with `history_len` doubles. The neighbour search
-//! (cell lists, skin) is not part of this module: [`PairList::rebuild`] receives the candidate
-//! pairs it found.
+//! `partners[offsets[i]..offsets[i+1]]`, 32-bit indices), with `history_len` doubles. The
+//! neighbour search (cell lists, skin) is not part of this module: [`PairList::rebuild`]
+//! takes over the [`Candidates`] it found.
 //!
 //! # History carry-over at a rebuild
 //! LIGGGHTS copies the history of a pair into the new list only if the pair was in the old
 //! list (its contact flag set — flags are never cleared) **and** is currently within the
 //! interaction range, `r² < ((R_i+R_j)·cdf)²` with `cdf` the contact distance factor (1 for
 //! dry models, so: iff touching at rebuild time); every other pair starts from zero. Pairs
-//! are matched by the two particle IDs, so particle re-ordering between builds is harmless.
+//! are matched by the two particle IDs, so particle re-ordering between builds is harmless:
+//! the list keeps the ID of each row's owner at the last build (one per particle, not per
+//! pair), which also names each partner, and the rebuild finds a pair's old entry by
+//! scanning the old row of one of its particles (no table per pair).
 //! Between rebuilds a pair that separates keeps its stale history in its slot and reuses it
 //! if it touches again (doc 3.1).
 //!
@@ -26,13 +29,109 @@
 //!
 //! [`HistorySlot::Antisymmetric`]: super::HistorySlot::Antisymmetric
 
-use rustc_hash::FxHashMap;
 use std::ops::Range;
 
 use super::kernel::pair_delta;
 use super::HistorySlot;
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
+
+/// Marks a particle without a row in the last build.
+const NO_ROW: u32 = u32::MAX;
+
+/// Candidate pairs grouped by owner (CSR), as the neighbour search finds them: the partners
+/// of owner `i` are `partners[offsets[i]..offsets[i+1]]`. [`PairList::rebuild`] takes the
+/// arrays over as they are. Indices are 32-bit: at most `u32::MAX - 1` particles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Candidates {
+    offsets: Vec<usize>,
+    partners: Vec<u32>,
+}
+
+impl Candidates {
+    /// No rows yet; add them in owner order with [`Candidates::push_row`].
+    pub fn new() -> Self {
+        Candidates {
+            offsets: vec![0],
+            partners: Vec::new(),
+        }
+    }
+
+    /// `n` rows without partners.
+    pub fn empty(n: usize) -> Self {
+        Candidates {
+            offsets: vec![0; n + 1],
+            partners: Vec::new(),
+        }
+    }
+
+    /// Appends the row of the next owner.
+    pub fn push_row(&mut self, partners: impl IntoIterator<Item = usize>) {
+        self.partners.extend(partners.into_iter().map(index32));
+        self.offsets.push(self.partners.len());
+    }
+
+    /// The rows of `n` particles from pairs `(i, j)` (owner first, each unordered pair at
+    /// most once), grouped by owner keeping their order.
+    pub fn from_pairs(n: usize, pairs: &[(usize, usize)]) -> Self {
+        let mut offsets = vec![0usize; n + 1];
+        for &(i, j) in pairs {
+            assert!(
+                i < n && j < n && i != j,
+                "invalid pair ({i}, {j}) for {n} particles"
+            );
+            offsets[i + 1] += 1;
+        }
+        for i in 0..n {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut next = offsets.clone();
+        let mut partners = vec![0u32; pairs.len()];
+        for &(i, j) in pairs {
+            partners[next[i]] = index32(j);
+            next[i] += 1;
+        }
+        Candidates { offsets, partners }
+    }
+
+    /// Number of owners (rows).
+    pub fn owners(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// Number of pairs.
+    pub fn len(&self) -> usize {
+        self.partners.len()
+    }
+
+    /// The pairs `(owner, partner)`, row by row.
+    pub fn pairs(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.offsets.windows(2).enumerate().flat_map(|(i, w)| {
+            self.partners[w[0]..w[1]]
+                .iter()
+                .map(move |&j| (i, j as usize))
+        })
+    }
+
+    /// Whether there are no pairs.
+    pub fn is_empty(&self) -> bool {
+        self.partners.is_empty()
+    }
+}
+
+impl Default for Candidates {
+    fn default() -> Self {
+        Candidates::new()
+    }
+}
+
+/// A particle index as stored in the list.
+fn index32(j: usize) -> u32 {
+    u32::try_from(j)
+        .ok()
+        .filter(|&j| j != NO_ROW)
+        .unwrap_or_else(|| panic!("particle index {j} beyond the pair list's 32-bit indices"))
+}
 
 /// The granular pair list (CSR) with per-pair history.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,8 +140,9 @@ pub struct PairList {
     slots: Vec<HistorySlot>,
     range_factor: f64,
     offsets: Vec<usize>,
-    partners: Vec<usize>,
-    ids: Vec<[i64; 2]>,
+    partners: Vec<u32>,
+    /// The ID of each row's owner (particle index) at the last build.
+    row_ids: Vec<i64>,
     history: Vec<f64>,
     /// The split of the rows among threads for the parallel force loop, made on first
     /// use after each rebuild (see [`ThreadSplit`]).
@@ -68,7 +168,7 @@ impl PairList {
             range_factor,
             offsets: vec![0],
             partners: Vec::new(),
-            ids: Vec::new(),
+            row_ids: Vec::new(),
             history: Vec::new(),
             split: None,
             buffers: Vec::new(),
@@ -137,18 +237,13 @@ impl PairList {
     }
 
     /// The partners of owner `i`, in list order.
-    pub fn partners_of(&self, i: usize) -> &[usize] {
+    pub fn partners_of(&self, i: usize) -> &[u32] {
         &self.partners[self.range_of(i)]
     }
 
     /// The partner index of entry `k`.
     pub fn partner(&self, k: usize) -> usize {
-        self.partners[k]
-    }
-
-    /// The IDs `[id_i, id_j]` of entry `k` at the last build.
-    pub fn ids(&self, k: usize) -> [i64; 2] {
-        self.ids[k]
+        self.partners[k] as usize
     }
 
     /// The history of entry `k` (owner's point of view).
@@ -159,21 +254,6 @@ impl PairList {
     /// The history of entry `k`, writable.
     pub fn history_mut(&mut self, k: usize) -> &mut [f64] {
         &mut self.history[k * self.history_len..(k + 1) * self.history_len]
-    }
-
-    /// The entry of the pair with particle IDs `a`, `b` and whether it is stored as
-    /// (b, a) (then antisymmetric values must be negated for the (a, b) view).
-    pub fn find(&self, a: i64, b: i64) -> Option<(usize, bool)> {
-        self.ids
-            .iter()
-            .position(|&p| p == [a, b])
-            .map(|k| (k, false))
-            .or_else(|| {
-                self.ids
-                    .iter()
-                    .position(|&p| p == [b, a])
-                    .map(|k| (k, true))
-            })
     }
 
     /// The CSR arrays, the history and the touching record (if kept) for the serial force
@@ -188,83 +268,101 @@ impl PairList {
         }
     }
 
-    /// Installs a newly built list: `new_pairs` are the candidate pairs `(i, j)` (particle
-    /// indices into `particles`, each unordered pair at most once, owner first) in the order
-    /// the neighbour search produced them; they are grouped by owner keeping that order.
-    /// Histories are carried over from the current list by the rule in the module
-    /// documentation, using the current positions and radii; `domain` supplies periodic
-    /// images (the same minimum-image convention as the force loop).
-    pub fn rebuild(
-        &mut self,
-        new_pairs: &[(usize, usize)],
-        particles: &Particles,
-        domain: &Domain,
-    ) {
+    /// Installs a newly built list: the `candidates` of each particle of `particles` (its
+    /// rows, in the order the neighbour search produced them) become the entries. Histories
+    /// are carried over from the current list by the rule in the module documentation,
+    /// using the current positions and radii; `domain` supplies periodic images (the same
+    /// minimum-image convention as the force loop).
+    pub fn rebuild(&mut self, candidates: Candidates, particles: &Particles, domain: &Domain) {
         let n = particles.len();
-        let old: FxHashMap<[i64; 2], usize> = self
-            .ids
-            .iter()
-            .enumerate()
-            .map(|(k, &ids)| (ids, k))
-            .collect();
-        let mut counts = vec![0usize; n + 1];
-        for &(i, j) in new_pairs {
-            assert!(
-                i < n && j < n && i != j,
-                "invalid pair ({i}, {j}) for {n} particles"
-            );
-            counts[i + 1] += 1;
-        }
-        for i in 0..n {
-            counts[i + 1] += counts[i];
-        }
-        let offsets = counts.clone();
-        let mut next = counts;
-        let total = new_pairs.len();
+        assert_eq!(
+            candidates.owners(),
+            n,
+            "candidate rows for another number of particles"
+        );
+        let Candidates { offsets, partners } = candidates;
         let h = self.history_len;
-        let mut partners = vec![0usize; total];
-        let mut ids = vec![[0i64; 2]; total];
-        let mut history = vec![0.0; total * h];
-        for &(i, j) in new_pairs {
-            let k = next[i];
-            next[i] += 1;
-            partners[k] = j;
-            let pair_ids = [particles.id[i], particles.id[j]];
-            ids[k] = pair_ids;
-            if h == 0 {
-                continue;
-            }
-            let d = pair_delta(domain, &particles.x[i], &particles.x[j]);
-            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
-            let range = (particles.radius[i] + particles.radius[j]) * self.range_factor;
-            if rsq >= range * range {
-                continue;
-            }
-            let (source, swapped) = match old.get(&pair_ids) {
-                Some(&k_old) => (k_old, false),
-                None => match old.get(&[pair_ids[1], pair_ids[0]]) {
-                    Some(&k_old) => (k_old, true),
-                    None => continue,
-                },
-            };
-            let from = &self.history[source * h..(source + 1) * h];
-            let to = &mut history[k * h..(k + 1) * h];
-            for ((t, &f), slot) in to.iter_mut().zip(from).zip(&self.slots) {
-                *t = if swapped && *slot == HistorySlot::Antisymmetric {
-                    -f
-                } else {
-                    f
-                };
+        let mut history = vec![0.0; partners.len() * h];
+        if h > 0 && !self.history.is_empty() {
+            let old_row = self.old_rows(particles);
+            for i in 0..n {
+                for k in offsets[i]..offsets[i + 1] {
+                    let j = partners[k] as usize;
+                    let d = pair_delta(domain, &particles.x[i], &particles.x[j]);
+                    let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+                    let range = (particles.radius[i] + particles.radius[j]) * self.range_factor;
+                    if rsq >= range * range {
+                        continue;
+                    }
+                    let (oi, oj) = (old_row[i], old_row[j]);
+                    if oi == NO_ROW || oj == NO_ROW {
+                        continue;
+                    }
+                    let (source, swapped) = match self.entry_between(oi, oj) {
+                        Some(k_old) => (k_old, false),
+                        None => match self.entry_between(oj, oi) {
+                            Some(k_old) => (k_old, true),
+                            None => continue,
+                        },
+                    };
+                    let from = &self.history[source * h..(source + 1) * h];
+                    let to = &mut history[k * h..(k + 1) * h];
+                    for ((t, &f), slot) in to.iter_mut().zip(from).zip(&self.slots) {
+                        *t = if swapped && *slot == HistorySlot::Antisymmetric {
+                            -f
+                        } else {
+                            f
+                        };
+                    }
+                }
             }
         }
         self.split = None;
         self.offsets = offsets;
         self.partners = partners;
-        self.ids = ids;
+        self.row_ids.clone_from(&particles.id);
         self.history = history;
         if let Some(t) = self.touching.as_mut() {
-            t.resize(total, false);
+            t.resize(self.partners.len(), false);
         }
+    }
+
+    /// [`PairList::rebuild`] from a list of pairs `(i, j)` (owner first, each unordered pair
+    /// at most once), grouped by owner keeping their order.
+    pub fn rebuild_from_pairs(
+        &mut self,
+        pairs: &[(usize, usize)],
+        particles: &Particles,
+        domain: &Domain,
+    ) {
+        self.rebuild(
+            Candidates::from_pairs(particles.len(), pairs),
+            particles,
+            domain,
+        );
+    }
+
+    /// For each current particle index, its row at the last build ([`NO_ROW`]: not there),
+    /// matched by ID.
+    fn old_rows(&self, particles: &Particles) -> Vec<u32> {
+        let mut old_row = vec![NO_ROW; particles.len()];
+        for (row, &id) in self.row_ids.iter().enumerate() {
+            if let Some(now) = particles.index_of(id) {
+                old_row[now] = row as u32;
+            }
+        }
+        old_row
+    }
+
+    /// The entry of the current list whose owner row is `row` and whose partner is `other`
+    /// (both indices at the last build).
+    fn entry_between(&self, row: u32, other: u32) -> Option<usize> {
+        let entries = self.range_of(row as usize);
+        let start = entries.start;
+        self.partners[entries]
+            .iter()
+            .position(|&j| j == other)
+            .map(|k| start + k)
     }
 
     /// What the parallel force loop needs for `threads` threads: the row offsets, the
@@ -305,7 +403,7 @@ pub(crate) struct ListParts<'a> {
     /// CSR row offsets (one row per owner).
     pub offsets: &'a [usize],
     /// Partner of each entry.
-    pub partners: &'a [usize],
+    pub partners: &'a [u32],
     /// Histories, `history_len` per entry.
     pub history: &'a mut [f64],
     /// History values per entry.
@@ -349,7 +447,7 @@ impl ThreadSplit {
 
     /// The split of the rows `offsets` (CSR, `partners`) into `threads` blocks
     /// (1..=[`ThreadSplit::MAX_BLOCKS`]).
-    fn new(offsets: &[usize], partners: &[usize], threads: usize) -> Self {
+    fn new(offsets: &[usize], partners: &[u32], threads: usize) -> Self {
         let n = offsets.len() - 1;
         let total = partners.len();
         let mut rows = vec![0];
@@ -365,7 +463,7 @@ impl ThreadSplit {
             let tag = t as u8;
             for i in rows[t]..rows[t + 1] {
                 for &j in &partners[offsets[i]..offsets[i + 1]] {
-                    for x in [i, j] {
+                    for x in [i, j as usize] {
                         if home[x] == u8::MAX {
                             home[x] = tag;
                         }
@@ -421,11 +519,21 @@ mod tests {
         )
     }
 
+    /// The entry of the pair with particle IDs `a`, `b` at the last build and whether it is
+    /// stored as (b, a).
+    fn find(list: &PairList, a: i64, b: i64) -> Option<(usize, bool)> {
+        let row = |id| list.row_ids.iter().position(|&x| x == id);
+        let (ra, rb) = (row(a)? as u32, row(b)? as u32);
+        list.entry_between(ra, rb)
+            .map(|k| (k, false))
+            .or_else(|| list.entry_between(rb, ra).map(|k| (k, true)))
+    }
+
     #[test]
     fn csr_groups_by_owner_in_given_order() {
         let p = particles(&[0.0, 0.9, 1.8, 5.0]);
         let mut list = PairList::new(vec![HistorySlot::Antisymmetric], 1.0);
-        list.rebuild(&[(1, 2), (0, 2), (0, 1)], &p, &domain());
+        list.rebuild_from_pairs(&[(1, 2), (0, 2), (0, 1)], &p, &domain());
         assert_eq!(list.len(), 3);
         assert_eq!(list.partners_of(0), &[2, 1]);
         assert_eq!(list.partners_of(1), &[2]);
@@ -447,22 +555,45 @@ mod tests {
         ];
         let mut list = PairList::new(slots, 1.0);
         let d = domain();
-        list.rebuild(&[(0, 1), (1, 2)], &p, &d);
+        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
         list.history_mut(0).copy_from_slice(&[1.0, 2.0, -3.0]);
         list.history_mut(1).copy_from_slice(&[4.0, 5.0, 6.0]);
         // particle 1 (id 2) touches id 1; id 3 moved away from id 2; roles of (1,2) swap
         p.x[2].x = 3.5;
-        list.rebuild(&[(1, 0), (2, 1)], &p, &d);
-        let (k, swapped) = list.find(2, 1).unwrap();
+        list.rebuild_from_pairs(&[(1, 0), (2, 1)], &p, &d);
+        let (k, swapped) = find(&list, 2, 1).unwrap();
         assert!(!swapped);
         assert_eq!(list.history(k), &[-1.0, 2.0, 3.0]);
-        let (k, _) = list.find(3, 2).unwrap();
+        let (k, _) = find(&list, 3, 2).unwrap();
         assert_eq!(list.history(k), &[0.0, 0.0, 0.0], "not touching: dropped");
         // after re-ordering the particles the IDs still match
         p.reorder(&[1, 0, 2]);
-        list.rebuild(&[(0, 1)], &p, &d);
-        assert_eq!(list.ids(0), [2, 1]);
+        list.rebuild_from_pairs(&[(0, 1)], &p, &d);
+        assert_eq!(find(&list, 2, 1), Some((0, false)));
         assert_eq!(list.history(0), &[-1.0, 2.0, 3.0]);
+    }
+
+    /// A pair with a deleted particle has no old entry, nor has a pair with a new one, even
+    /// when the new particle takes the index the deleted one had.
+    #[test]
+    fn deleted_and_new_particles_carry_nothing() {
+        let mut p = particles(&[0.0, 0.9, 1.8]);
+        let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.0);
+        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &domain());
+        list.history_mut(0)[0] = 1.0;
+        list.history_mut(1)[0] = 2.0;
+        p.retain(&[false, true, true]);
+        p.push(NewParticle {
+            id: 0,
+            kind: 1,
+            x: Vec3::new(0.0, 0.0, 0.0),
+            radius: 0.5,
+            density: 1.0,
+        });
+        list.rebuild_from_pairs(&[(0, 1), (2, 0)], &p, &domain());
+        assert_eq!(find(&list, 2, 3), Some((0, false)));
+        assert_eq!(list.history(0), &[2.0]);
+        assert_eq!(list.history(1), &[0.0], "new particle {}", p.id[2]);
     }
 
     /// Rows 0..4 with 2, 1, 2, 1 entries split in two blocks of three entries: rows 0-1 and
@@ -485,14 +616,14 @@ mod tests {
     fn range_factor_widens_the_carry_over() {
         let p = particles(&[0.0, 1.05]);
         let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.1);
-        list.rebuild(&[(0, 1)], &p, &domain());
+        list.rebuild_from_pairs(&[(0, 1)], &p, &domain());
         list.history_mut(0)[0] = 7.0;
-        list.rebuild(&[(0, 1)], &p, &domain());
+        list.rebuild_from_pairs(&[(0, 1)], &p, &domain());
         assert_eq!(list.history(0), &[7.0]);
         let mut dry = PairList::new(vec![HistorySlot::Symmetric], 1.0);
-        dry.rebuild(&[(0, 1)], &p, &domain());
+        dry.rebuild_from_pairs(&[(0, 1)], &p, &domain());
         dry.history_mut(0)[0] = 7.0;
-        dry.rebuild(&[(0, 1)], &p, &domain());
+        dry.rebuild_from_pairs(&[(0, 1)], &p, &domain());
         assert_eq!(dry.history(0), &[0.0]);
     }
 }

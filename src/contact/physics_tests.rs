@@ -71,7 +71,7 @@ fn evaluate(ff: &dyn ForceField, p: &mut Particles, list: &mut PairList, dt: f64
 
 fn listed(ff: &dyn ForceField, p: &Particles) -> PairList {
     let mut list = ff.new_pair_list();
-    list.rebuild(&[(0, 1)], p, &domain());
+    list.rebuild_from_pairs(&[(0, 1)], p, &domain());
     list
 }
 
@@ -289,9 +289,9 @@ fn pair_evaluation_is_antisymmetric_bit_for_bit() {
             p.x[1].y = 1.0e-4;
             let mut a = p.clone();
             let mut list_a = ff.new_pair_list();
-            list_a.rebuild(&[(0, 1)], &a, &domain());
+            list_a.rebuild_from_pairs(&[(0, 1)], &a, &domain());
             let mut list_b = ff.new_pair_list();
-            list_b.rebuild(&[(1, 0)], &p, &domain());
+            list_b.rebuild_from_pairs(&[(1, 0)], &p, &domain());
             for _ in 0..5 {
                 evaluate(ff.as_ref(), &mut a, &mut list_a, 1e-5, true);
                 evaluate(ff.as_ref(), &mut p, &mut list_b, 1e-5, true);
@@ -329,8 +329,8 @@ fn swapped_roles_at_rebuild_keep_the_trajectory() {
     let mut lb = listed(ff.as_ref(), &b);
     for step in 0..40 {
         if step == 20 {
-            la.rebuild(&[(0, 1)], &a, &domain());
-            lb.rebuild(&[(1, 0)], &b, &domain());
+            la.rebuild_from_pairs(&[(0, 1)], &a, &domain());
+            lb.rebuild_from_pairs(&[(1, 0)], &b, &domain());
             assert!(
                 la.history(0).iter().any(|&h| h != 0.0),
                 "the contact has history"
@@ -540,7 +540,7 @@ fn selected_and_full_chunk_loops_agree_bitwise() {
     let run = |interacting: usize| {
         let mut q = p.clone();
         let mut list = ff.new_pair_list();
-        list.rebuild(&pairs, &q, &domain());
+        list.rebuild_from_pairs(&pairs, &q, &domain());
         list.record_touching(true);
         let mut forces = Vec::new();
         for _ in 0..3 {

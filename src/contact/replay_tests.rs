@@ -148,7 +148,7 @@ impl Sim {
     pub fn wall(&mut self, line: &str) {
         let spec = wall_spec(line, self.ntypes);
         let ff = build(&spec.model, &self.props, self.ntypes, true).unwrap();
-        let history = ff.new_wall_history(0);
+        let history = ff.new_wall_history();
         self.fixes.push(PostForce::Wall(ff, spec.wall, history));
     }
 
@@ -161,7 +161,8 @@ impl Sim {
 
     fn rebuild(&mut self) {
         let candidates = self.all_pairs();
-        self.pairs.rebuild(&candidates, &self.p, &self.domain);
+        self.pairs
+            .rebuild_from_pairs(&candidates, &self.p, &self.domain);
         self.x_hold = self.p.x.clone();
         self.builds += 1;
     }
@@ -184,8 +185,8 @@ impl Sim {
                     }
                 }
                 PostForce::Wall(ff, wall, history) => {
-                    let near = wall.neighbours(&self.p, 1, self.skin);
-                    ff.compute_wall(&mut self.p, wall, history, &near, self.dt, update)
+                    history.track(wall.neighbours(&self.p, 1, self.skin));
+                    ff.compute_wall(&mut self.p, wall, history, self.dt, update)
                 }
             }
         }
@@ -196,9 +197,8 @@ impl Sim {
         let max_r = self.p.radius.iter().copied().fold(0.0, f64::max);
         let cutneighmax = 2.0 * max_r + self.skin;
         for fix in &mut self.fixes {
-            if let PostForce::Wall(_, wall, history) = fix {
+            if let PostForce::Wall(_, wall, _) = fix {
                 wall.cutneighmax = cutneighmax;
-                history.resize(self.p.len());
             }
         }
         self.rebuild();

@@ -246,28 +246,58 @@ impl PrimitiveWall {
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
-/// Per-particle wall contact history (LIGGGHTS `fix_history_primitive_`): `width` doubles
-/// per particle, in particle index order. Keep it aligned with the particles: call
-/// [`WallHistory::resize`] when particles are added or removed and
-/// [`WallHistory::reorder`] with the same `order` as `Particles::reorder`.
+/// The particles near a primitive wall and their contact histories, `width` doubles each.
+///
+/// LIGGGHTS (`fix_history_primitive_`) keeps a history for every particle; wetdem keeps
+/// rows only for the particles found near the wall at the last neighbour build
+/// ([`PrimitiveWall::neighbours`]: gap at most the skin), the only ones the force pass
+/// visits until the next build. A particle that leaves that set has left contact before
+/// (it is more than a skin away, and it moved less than half a skin per step unless the
+/// build was dangerous), so its history was zeroed by the force pass (doc 1.4); its row
+/// is dropped, and it starts from zero if it comes near again, as it would in LIGGGHTS.
+/// With six walls this saves 144 bytes per particle for tangential history.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct WallHistory {
     width: usize,
+    /// The particles near the wall, ascending indices.
+    near: Vec<usize>,
+    /// Row r (`width` values) belongs to `near[r]`.
     values: Vec<f64>,
 }
 
 impl WallHistory {
-    /// Zeroed history for `n` particles, `width` values each.
-    pub fn new(width: usize, n: usize) -> Self {
+    /// No particles near yet, `width` values per near particle.
+    pub fn new(width: usize) -> Self {
         WallHistory {
             width,
-            values: vec![0.0; width * n],
+            ..WallHistory::default()
         }
     }
 
-    /// A history from [`Self::values`] and its width, as a restart snapshot stored it.
-    pub fn from_values(width: usize, values: Vec<f64>) -> Self {
-        WallHistory { width, values }
+    /// A history from [`Self::near`], [`Self::values`] and the width, as a restart snapshot
+    /// stored it; `values` may also hold one row per particle (the layout before 2026-12-19),
+    /// of which the rows of `near` are kept. `None` if the lengths fit neither layout or
+    /// `near` is not ascending.
+    pub fn from_parts(width: usize, near: Vec<usize>, values: Vec<f64>) -> Option<Self> {
+        if near.windows(2).any(|w| w[0] >= w[1]) {
+            return None;
+        }
+        let values = if values.len() == width * near.len() {
+            values
+        } else if near
+            .last()
+            .is_some_and(|&i| (i + 1) * width <= values.len())
+            && values.len().is_multiple_of(width.max(1))
+        {
+            gather_rows(&values, width, &near)
+        } else {
+            return None;
+        };
+        Some(WallHistory {
+            width,
+            near,
+            values,
+        })
     }
 
     /// Values per particle.
@@ -275,46 +305,70 @@ impl WallHistory {
         self.width
     }
 
-    /// Number of particles covered.
-    pub fn len(&self) -> usize {
-        self.values.len().checked_div(self.width).unwrap_or(0)
+    /// The particles near the wall (ascending indices).
+    pub fn near(&self) -> &[usize] {
+        &self.near
     }
 
-    /// Whether no particle is covered.
-    pub fn is_empty(&self) -> bool {
-        self.values.is_empty()
-    }
-
-    /// Covers `n` particles: new particles start with zero history; extra ones are dropped.
-    /// With width 0 this only records nothing (there is no history).
-    pub fn resize(&mut self, n: usize) {
-        self.values.resize(self.width * n, 0.0);
-    }
-
-    /// Rearranges so that new index k holds old index `order[k]`, like `Particles::reorder`
-    /// (also for deletion: `order` lists the kept particles).
-    pub fn reorder(&mut self, order: &[usize]) {
-        self.values = gather_rows(&self.values, self.width, order);
-    }
-
-    /// The history of particle `i`.
-    pub fn row(&self, i: usize) -> &[f64] {
-        &self.values[i * self.width..(i + 1) * self.width]
-    }
-
-    /// The history of particle `i`, writable.
-    pub fn row_mut(&mut self, i: usize) -> &mut [f64] {
-        &mut self.values[i * self.width..(i + 1) * self.width]
-    }
-
-    /// All values (for restart files).
+    /// All rows, in the order of [`Self::near`] (for restart files).
     pub fn values(&self) -> &[f64] {
         &self.values
     }
 
-    /// All values, writable (for restart files).
-    pub fn values_mut(&mut self) -> &mut [f64] {
-        &mut self.values
+    /// The near particles and their rows (row r is `values[r*width..(r+1)*width]`).
+    pub fn parts_mut(&mut self) -> (&[usize], &mut [f64]) {
+        (&self.near, &mut self.values)
+    }
+
+    /// The history of the particle with index `i`, if it is near.
+    pub fn row_of(&self, i: usize) -> Option<&[f64]> {
+        let r = self.near.binary_search(&i).ok()?;
+        Some(&self.values[r * self.width..(r + 1) * self.width])
+    }
+
+    /// Makes `near` (ascending indices, from a neighbour build) the near particles: those
+    /// that were near before keep their rows, the others start from zero, and the rows of
+    /// particles no longer near are dropped.
+    pub fn track(&mut self, near: Vec<usize>) {
+        debug_assert!(near.windows(2).all(|w| w[0] < w[1]), "near not ascending");
+        let w = self.width;
+        let mut values = vec![0.0; near.len() * w];
+        if w > 0 {
+            let mut r_old = 0;
+            for (r, &i) in near.iter().enumerate() {
+                r_old += self.near[r_old..].partition_point(|&o| o < i);
+                if self.near.get(r_old) == Some(&i) {
+                    values[r * w..(r + 1) * w]
+                        .copy_from_slice(&self.values[r_old * w..(r_old + 1) * w]);
+                }
+            }
+        }
+        self.near = near;
+        self.values = values;
+    }
+
+    /// Follows a re-ordering of the particles, like `Particles::reorder`: new index k holds
+    /// old index `order[k]` (also for deletion: `order` lists the kept particles, and the
+    /// rows of the others are dropped).
+    pub fn reorder(&mut self, order: &[usize]) {
+        let covered = self.near.last().map_or(0, |&i| i + 1);
+        let mut new_index = vec![usize::MAX; covered];
+        for (k, &old) in order.iter().enumerate() {
+            if old < covered {
+                new_index[old] = k;
+            }
+        }
+        let mut rows: Vec<(usize, usize)> = self
+            .near
+            .iter()
+            .enumerate()
+            .filter(|&(_, &i)| new_index[i] != usize::MAX)
+            .map(|(r, &i)| (new_index[i], r))
+            .collect();
+        rows.sort_unstable();
+        let kept: Vec<usize> = rows.iter().map(|&(_, r)| r).collect();
+        self.values = gather_rows(&self.values, self.width, &kept);
+        self.near = rows.into_iter().map(|(k, _)| k).collect();
     }
 }
 
@@ -658,15 +712,34 @@ mod tests {
     }
 
     #[test]
-    fn history_follows_particle_order() {
-        let mut h = WallHistory::new(2, 3);
-        for i in 0..3 {
-            h.row_mut(i).copy_from_slice(&[i as f64, 10.0 + i as f64]);
+    fn history_follows_the_near_particles_and_their_order() {
+        let mut h = WallHistory::new(2);
+        h.track(vec![1, 3, 4]);
+        let (near, values) = h.parts_mut();
+        for (r, &i) in near.iter().enumerate() {
+            values[2 * r..2 * r + 2].copy_from_slice(&[i as f64, 10.0 + i as f64]);
         }
-        h.reorder(&[2, 0]);
-        assert_eq!(h.values(), &[2.0, 12.0, 0.0, 10.0]);
-        h.resize(3);
-        assert_eq!(h.row(2), &[0.0, 0.0]);
-        assert_eq!(h.len(), 3);
+        // 1 leaves, 3 and 4 stay, 0 comes near
+        h.track(vec![0, 3, 4]);
+        assert_eq!(h.values(), &[0.0, 0.0, 3.0, 13.0, 4.0, 14.0]);
+        // particle 0 deleted, 4 and 3 swap places: new 0 = old 4, new 2 = old 3
+        h.reorder(&[4, 2, 3, 1]);
+        assert_eq!(h.near(), &[0, 2]);
+        assert_eq!(h.row_of(0), Some(&[4.0, 14.0][..]));
+        assert_eq!(h.row_of(2), Some(&[3.0, 13.0][..]));
+        assert_eq!(h.row_of(1), None);
+    }
+
+    #[test]
+    fn history_from_a_snapshot_in_either_layout() {
+        let rows = WallHistory::from_parts(1, vec![0, 2], vec![5.0, 7.0]).unwrap();
+        assert_eq!(rows.row_of(2), Some(&[7.0][..]));
+        let per_particle = WallHistory::from_parts(1, vec![0, 2], vec![5.0, 6.0, 7.0, 8.0]);
+        assert_eq!(per_particle, Some(rows));
+        assert_eq!(
+            WallHistory::from_parts(1, vec![0, 5], vec![5.0, 6.0, 7.0]),
+            None
+        );
+        assert_eq!(WallHistory::from_parts(1, vec![2, 0], vec![5.0, 7.0]), None);
     }
 }

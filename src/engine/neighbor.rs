@@ -9,6 +9,7 @@
 
 use super::domain::Domain;
 use super::particles::{Particles, Vec3};
+use crate::contact::pair_list::Candidates;
 
 /// `neighbor` and `neigh_modify` settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -204,10 +205,10 @@ pub fn find_pairs(
     domain: &Domain,
     settings: &NeighborSettings,
     range: f64,
-) -> Vec<(usize, usize)> {
+) -> Candidates {
     let n = p.len();
     if n < 2 {
-        return Vec::new();
+        return Candidates::empty(n);
     }
     let max_radius = p.radius.iter().copied().fold(0.0, f64::max);
     let cutoff = 2.0 * max_radius * range + settings.skin;
@@ -264,7 +265,7 @@ pub fn find_pairs(
         fill[c] += 1;
     }
     let order = PartnerOrder::new(domain, cutoff);
-    let mut pairs = Vec::new();
+    let mut pairs = Candidates::new();
     let mut neighbours = Vec::with_capacity(27);
     let mut mine = Vec::new();
     for i in 0..n {
@@ -312,7 +313,7 @@ pub fn find_pairs(
             }
         }
         mine.sort_unstable();
-        pairs.extend(mine.iter().map(|&(_, _, j)| (i, j)));
+        pairs.push_row(mine.iter().map(|&(_, _, j)| j));
     }
     pairs
 }
@@ -384,6 +385,7 @@ pub fn cutoff_fits(domain: &Domain, cutoff: f64) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::contact::PairList;
     use crate::engine::domain::Boundary;
     use crate::engine::particles::NewParticle;
 
@@ -470,7 +472,11 @@ mod tests {
                 skin: 0.01,
                 ..NeighborSettings::default()
             };
-            let mut found = find_pairs(&p, &domain, &settings, 1.0);
+            let mut list = PairList::new(Vec::new(), 1.0);
+            list.rebuild(find_pairs(&p, &domain, &settings, 1.0), &p, &domain);
+            let mut found: Vec<(usize, usize)> = (0..list.owners())
+                .flat_map(|i| list.partners_of(i).iter().map(move |&j| (i, j as usize)))
+                .collect();
             found.sort_unstable();
             assert_eq!(
                 found,

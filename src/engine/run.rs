@@ -424,7 +424,7 @@ impl Simulation {
             cutoff_fits(domain, cut).map_err(Diagnostic::error)?;
             let pairs = find_pairs(&self.particles, domain, &self.neighbor, range);
             if let Some(list) = pair.list.as_mut() {
-                list.rebuild(&pairs, &self.particles, domain);
+                list.rebuild(pairs, &self.particles, domain);
             }
         }
         self.neighbor_state.built(&self.particles);

@@ -1,8 +1,8 @@
 //! `fix ID group wall/gran MODEL... primitive type T STYLE ARGS [shear DIM VEL]`
 //! (fix_wall_gran.html): a primitive wall (plane or cylinder) the particles collide with,
 //! using its own contact model and the material of atom type T. The contact law is the
-//! monomorphised kernel of [`crate::contact`]; the wall keeps one contact history per
-//! particle. With `temperature T` (and `fix heat/gran`) it also exchanges heat with the
+//! monomorphised kernel of [`crate::contact`]; the wall keeps the particles near it and
+//! their contact histories ([`WallHistory`]). With `temperature T` (and `fix heat/gran`) it also exchanges heat with the
 //! particles touching it ([`crate::fixes::heat::wall`]).
 
 use super::heat::wall::WallHeat;
@@ -25,13 +25,13 @@ pub struct WallGran {
     spec: WallGranSpec,
     /// Built at each run's set-up from the current material properties.
     field: Option<Box<dyn ForceField>>,
+    /// The particles near the wall ([`crate::contact::wall::PrimitiveWall::neighbours`])
+    /// and their contact histories.
     history: WallHistory,
+    /// The neighbour-list build the near particles were found at (`None`: to be found).
+    near_generation: Option<u64>,
     /// Heat exchange with the particles, with `temperature T >= 0`.
     heat: Option<WallHeat>,
-    /// The particles near the wall ([`crate::contact::wall::PrimitiveWall::neighbours`]),
-    /// and the neighbour-list build they were found at (`None`: to be found).
-    near: Vec<usize>,
-    near_generation: Option<u64>,
 }
 
 /// Parses the fix.
@@ -52,10 +52,9 @@ pub fn new(sim: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn F
         group_bit: h.group_bit,
         spec,
         field: None,
-        history: WallHistory::new(0, sim.particles.len()),
-        heat,
-        near: Vec::new(),
+        history: WallHistory::new(0),
         near_generation: None,
+        heat,
     }))
 }
 
@@ -74,10 +73,11 @@ impl Fix for WallGran {
 
     fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {
         let field = contact::build(&self.spec.model, ctx.properties, ctx.ntypes, ctx.units_si)?;
-        // grow() and reorder() keep the history aligned with the particles; only a change
-        // of layout (a first run) needs a fresh one.
+        // reorder() keeps the history aligned with the particles; only a change of layout
+        // (a first run) needs a fresh one.
         if self.history.width() != field.history_len() {
-            self.history = field.new_wall_history(ctx.particles.len());
+            self.history = field.new_wall_history();
+            self.near_generation = None;
         }
         self.field = Some(field);
         if let (Some(heat), Some(t)) = (self.heat.as_mut(), self.spec.temperature) {
@@ -104,17 +104,17 @@ impl Fix for WallGran {
         let Some(field) = &self.field else { return };
         self.spec.wall.cutneighmax = ctx.cut_neigh_max;
         if self.near_generation != Some(ctx.neighbor_generation) {
-            self.near = self
-                .spec
-                .wall
-                .neighbours(ctx.particles, self.group_bit, ctx.skin);
+            self.history.track(
+                self.spec
+                    .wall
+                    .neighbours(ctx.particles, self.group_bit, ctx.skin),
+            );
             self.near_generation = Some(ctx.neighbor_generation);
         }
         field.compute_wall(
             ctx.particles,
             &self.spec.wall,
             &mut self.history,
-            &self.near,
             ctx.dt,
             !ctx.setup,
         );
@@ -123,14 +123,17 @@ impl Fix for WallGran {
         }
     }
 
-    /// The contact history of every particle with the wall (tangential spring, rolling
-    /// torque, ...), the particles found near the wall at the last neighbour build, and
-    /// whether the heat exchange is switched on.
+    /// The particles found near the wall at the last neighbour build, their contact
+    /// histories with it (tangential spring, rolling torque, ...), and whether the heat
+    /// exchange is switched on.
     fn save_state(&self) -> Option<FixState> {
         let mut s = FixState::new().with_per_particle(true);
         s.put_integer("history_width", self.history.width() as i64);
         s.put_reals("history", self.history.values().to_vec());
-        s.put_integers("near", self.near.iter().map(|&i| i as i64).collect());
+        s.put_integers(
+            "near",
+            self.history.near().iter().map(|&i| i as i64).collect(),
+        );
         s.put_integer(
             "near_generation",
             self.near_generation.map_or(-1, |g| g as i64),
@@ -145,14 +148,11 @@ impl Fix for WallGran {
     fn restore_state(&mut self, s: &FixState) -> Result<(), String> {
         let width = s.integer("history_width")?.max(0) as usize;
         let values = s.reals("history")?.to_vec();
-        if width > 0 && values.len() % width != 0 {
-            return Err(format!(
-                "history holds {} values, not a multiple of its width {width}",
-                values.len()
-            ));
-        }
-        self.history = WallHistory::from_values(width, values);
-        self.near = s.integers("near")?.iter().map(|&i| i as usize).collect();
+        let near: Vec<usize> = s.integers("near")?.iter().map(|&i| i as usize).collect();
+        let (count, n) = (values.len(), near.len());
+        self.history = WallHistory::from_parts(width, near, values).ok_or_else(|| {
+            format!("history holds {count} values, which fit neither {n} near particles nor one row per particle of width {width}")
+        })?;
         let generation = s.integer("near_generation")?;
         self.near_generation = (generation >= 0).then_some(generation as u64);
         if let Some(heat) = self.heat.as_mut() {
@@ -166,8 +166,8 @@ impl Fix for WallGran {
         self.near_generation = None;
     }
 
-    fn grow(&mut self, n: usize) {
-        self.history.resize(n);
+    /// New particles have no history; they may be near the wall.
+    fn grow(&mut self, _n: usize) {
         self.near_generation = None;
     }
 }

@@ -243,8 +243,8 @@ impl HeatGran {
             for (&j, &touch) in pairs.partners_of(i).iter().zip(&touches[entries]) {
                 // Short-circuit: in a row whose owner is in the group (every row for
                 // group all) the partner's mask is not read.
-                let in_group = in_i || p.mask[j] & self.group_bit != 0;
-                self.touching[n] = (i as u32, j as u32);
+                let in_group = in_i || p.mask[j as usize] & self.group_bit != 0;
+                self.touching[n] = (i as u32, j);
                 n += (in_group & touch) as usize;
             }
         }

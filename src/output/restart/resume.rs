@@ -209,7 +209,7 @@ fn pair_list(
         .zip(&data.partner)
         .map(|(&i, &j)| (i as usize, j as usize))
         .collect();
-    list.rebuild(&pairs, particles, domain);
+    list.rebuild_from_pairs(&pairs, particles, domain);
     let h = data.slots.len();
     for k in 0..pairs.len() {
         list.history_mut(k)
