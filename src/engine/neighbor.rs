@@ -158,13 +158,21 @@ impl NeighborState {
         let decided = if !settings.check {
             Check::Rebuild
         } else {
+            // One pass without early exits (it vectorises); the rare non-finite particle
+            // is looked for afterwards.
+            let n = p.len();
+            let (x, hold) = (&p.x[..n], &self.x_hold[..n]);
+            let (r, r_hold) = (&p.radius[..n], &self.r_hold[..n]);
             let mut moved = false;
-            for (i, (x, hold)) in p.x.iter().zip(&self.x_hold).enumerate() {
-                let d2 = (x - hold).norm_squared();
-                if !d2.is_finite() {
-                    return Check::NotFinite(i);
-                }
-                moved |= too_far(settings, d2, p.radius[i] - self.r_hold[i]);
+            let mut finite = true;
+            for i in 0..n {
+                let d2 = (x[i] - hold[i]).norm_squared();
+                finite &= d2.is_finite();
+                moved |= too_far(settings, d2, r[i] - r_hold[i]);
+            }
+            if !finite {
+                let first = (0..n).find(|&i| !(x[i] - hold[i]).norm_squared().is_finite());
+                return Check::NotFinite(first.expect("a displacement is not finite"));
             }
             if moved {
                 Check::Rebuild
@@ -184,6 +192,7 @@ impl NeighborState {
 
 /// Whether a particle that moved by `sqrt(d2)` and grew by `growth` since the last build
 /// needs a rebuild: `d2 > (skin/2)^2`, or with growth `sqrt(d2) + growth > skin/2`.
+#[inline(always)]
 fn too_far(settings: &NeighborSettings, d2: f64, growth: f64) -> bool {
     if growth > 0.0 {
         d2.sqrt() + growth > 0.5 * settings.skin
@@ -248,7 +257,7 @@ pub fn find_pairs(
         c
     };
     let flat = |c: [usize; 3]| (c[2] * cells[1] + c[1]) * cells[0] + c[0];
-    // Counting sort of particles into cells.
+    // Counting sort of particles into cells (each cell's members in increasing index order).
     let total = cells[0] * cells[1] * cells[2];
     let mut start = vec![0usize; total + 1];
     let home: Vec<usize> = p.x.iter().map(|x| flat(cell_of(x))).collect();
@@ -298,9 +307,12 @@ pub fn find_pairs(
         neighbours.dedup();
         mine.clear();
         for &c in &neighbours {
-            for &j in &members[start[c]..start[c + 1]] {
+            // A cell's members are in increasing index order: the partners j > i are a tail.
+            let cell = &members[start[c]..start[c + 1]];
+            let later = &cell[cell.partition_point(|&j| j as usize <= i)..];
+            for &j in later {
                 let j = j as usize;
-                if j <= i || settings.excluded(p, i, j) {
+                if settings.excluded(p, i, j) {
                     continue;
                 }
                 let d = domain.minimum_image(p.x[i] - p.x[j]);
