@@ -1,14 +1,20 @@
-//! The parallel pair loop gives bitwise the same trajectory as the serial one: a dense FCC
-//! bed of 864 overlapping particles (about 4000 listed pairs, above the parallel threshold
-//! of 2048) run with one and with two threads prints identical 17-digit thermo values.
+//! The parallel loops give bitwise the same trajectory as the serial ones: a dense FCC bed of
+//! overlapping particles run with one and with two threads prints identical 17-digit thermo
+//! values. 864 particles (about 4000 listed pairs) are above the pair loop's parallel
+//! threshold of 2048 pairs; 8788 are also above the per-particle loops' threshold of 8192
+//! particles (nve/sphere, gravity, the neighbour-list check; `engine::parallel`).
 
 mod common;
 
-const DECK: &str = "
+/// The deck with the lattice filling a cube of side `fill` (m) in a box 0.4 mm larger.
+fn deck(fill: f64) -> String {
+    let hi = fill + 0.0004;
+    format!(
+        "
 atom_style      granular
 boundary        f f f
 units           si
-region          domain block -0.0002 0.0166 -0.0002 0.0166 -0.0002 0.0166 units box
+region          domain block -0.0002 {hi} -0.0002 {hi} -0.0002 {hi} units box
 create_box      1 domain
 neighbor        0.0004 bin
 neigh_modify    delay 0
@@ -22,7 +28,7 @@ timestep        1e-5
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix wz1 all wall/gran model hertz tangential history primitive type 1 zplane -0.0002
 lattice         fcc 0.0028 origin 0.25 0.25 0.25
-region          fill block 0 0.0162 0 0.0162 0 0.0162 units box
+region          fill block 0 {fill} 0 {fill} 0 {fill} units box
 create_atoms    1 region fill
 set             group all diameter 0.00200 density 2500
 velocity        all set 0.01 0 -0.02 units box
@@ -35,11 +41,13 @@ thermo_style    custom step atoms ke v_x7 v_w7 v_f100
 thermo_modify   format float %.17g
 thermo          50
 run             200
-";
+"
+    )
+}
 
-fn thermo_lines(threads: &str) -> Vec<String> {
+fn thermo_lines(fill: f64, threads: &str) -> Vec<String> {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.deck"), DECK).unwrap();
+    std::fs::write(dir.path().join("in.deck"), deck(fill)).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
         .args(["-in", "in.deck", "-log", "none"])
         .env("RAYON_NUM_THREADS", threads)
@@ -65,14 +73,25 @@ fn thermo_lines(threads: &str) -> Vec<String> {
     lines
 }
 
-#[test]
-fn one_and_two_threads_give_bitwise_identical_trajectories() {
-    let one = thermo_lines("1");
-    let two = thermo_lines("2");
+/// Runs the bed with `atoms` particles on one and two threads and compares.
+fn check(fill: f64, atoms: &str) {
+    let one = thermo_lines(fill, "1");
+    let two = thermo_lines(fill, "2");
     assert_eq!(one, two);
+    assert_eq!(one[1].split_whitespace().nth(1), Some(atoms));
     // The deck really has contacts: the kinetic energy changes from its initial value.
     assert_ne!(
         one[1].split_whitespace().nth(2),
         one[5].split_whitespace().nth(2)
     );
+}
+
+#[test]
+fn one_and_two_threads_give_bitwise_identical_trajectories() {
+    check(0.0162, "864");
+}
+
+#[test]
+fn one_and_two_threads_agree_with_the_per_particle_loops_parallel() {
+    check(0.0358, "8788");
 }

@@ -9,6 +9,7 @@ pub mod groups;
 pub mod id_map;
 pub mod lattice;
 pub mod neighbor;
+pub mod parallel;
 pub mod particles;
 pub mod query;
 pub mod random;

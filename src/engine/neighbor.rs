@@ -8,8 +8,11 @@
 //! and `every`, as LIGGGHTS decides it.
 
 use super::domain::Domain;
+use super::parallel::{worth_threads, BLOCK};
 use super::particles::{Particles, Vec3};
 use crate::contact::pair_list::Candidates;
+use rayon::prelude::*;
+use std::ops::Range;
 
 /// `neighbor` and `neigh_modify` settings.
 #[derive(Clone, Debug, PartialEq)]
@@ -158,18 +161,32 @@ impl NeighborState {
         let decided = if !settings.check {
             Check::Rebuild
         } else {
-            // One pass without early exits (it vectorises); the rare non-finite particle
-            // is looked for afterwards.
+            // Passes over blocks without early exits (they vectorise), on several threads
+            // for many particles (the flags are or-ed and and-ed, in any order); the rare
+            // non-finite particle is looked for afterwards.
             let n = p.len();
             let (x, hold) = (&p.x[..n], &self.x_hold[..n]);
             let (r, r_hold) = (&p.radius[..n], &self.r_hold[..n]);
-            let mut moved = false;
-            let mut finite = true;
-            for i in 0..n {
-                let d2 = (x[i] - hold[i]).norm_squared();
-                finite &= d2.is_finite();
-                moved |= too_far(settings, d2, r[i] - r_hold[i]);
-            }
+            let scan = |block: Range<usize>| {
+                let (x, hold) = (&x[block.clone()], &hold[block.clone()]);
+                let (r, r_hold) = (&r[block.clone()], &r_hold[block.clone()]);
+                let mut moved = false;
+                let mut finite = true;
+                for i in 0..x.len() {
+                    let d2 = (x[i] - hold[i]).norm_squared();
+                    finite &= d2.is_finite();
+                    moved |= too_far(settings, d2, r[i] - r_hold[i]);
+                }
+                (moved, finite)
+            };
+            let (moved, finite) = if worth_threads(n) {
+                (0..n.div_ceil(BLOCK))
+                    .into_par_iter()
+                    .map(|b| scan(b * BLOCK..((b + 1) * BLOCK).min(n)))
+                    .reduce(|| (false, true), |a, b| (a.0 | b.0, a.1 & b.1))
+            } else {
+                scan(0..n)
+            };
             if !finite {
                 let first = (0..n).find(|&i| !(x[i] - hold[i]).norm_squared().is_finite());
                 return Check::NotFinite(first.expect("a displacement is not finite"));

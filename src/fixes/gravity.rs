@@ -5,8 +5,10 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
+use crate::engine::parallel::{worth_threads, BLOCK};
 use crate::engine::particles::Vec3;
 use crate::engine::Simulation;
+use rayon::prelude::*;
 
 /// The expected form.
 pub const USAGE: &str = "fix ID group gravity G vector X Y Z | chute ANGLE | spherical PHI THETA";
@@ -82,12 +84,27 @@ impl Fix for Gravity {
 
     fn post_force(&mut self, ctx: &mut StepContext) {
         let p = &mut *ctx.particles;
-        let a = self.acceleration;
-        for i in 0..p.len() {
-            if p.mask[i] & self.group_bit != 0 {
-                let m = p.mass[i];
-                p.f[i] += Vec3::new(m * a.x, m * a.y, m * a.z);
+        let n = p.len();
+        let (a, bit) = (self.acceleration, self.group_bit);
+        let (mask, mass, f) = (&p.mask[..n], &p.mass[..n], &mut p.f[..n]);
+        // Independent per particle: blocks on several threads give the same forces.
+        let pull = |mask: &[u32], mass: &[f64], f: &mut [Vec3]| {
+            for ((&bits, &m), f) in mask.iter().zip(mass).zip(f) {
+                if bits & bit != 0 {
+                    *f += Vec3::new(m * a.x, m * a.y, m * a.z);
+                }
             }
+        };
+        if worth_threads(n) {
+            (
+                mask.par_chunks(BLOCK),
+                mass.par_chunks(BLOCK),
+                f.par_chunks_mut(BLOCK),
+            )
+                .into_par_iter()
+                .for_each(|(mask, mass, f)| pull(mask, mass, f));
+        } else {
+            pull(mask, mass, f);
         }
     }
 }

@@ -10,8 +10,10 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
-use crate::engine::particles::SPHERE_INERTIA;
+use crate::engine::parallel::{worth_threads, BLOCK};
+use crate::engine::particles::{Vec3, SPHERE_INERTIA};
 use crate::engine::Simulation;
+use rayon::prelude::*;
 
 /// The expected form.
 pub const USAGE: &str = "fix ID group nve/sphere";
@@ -33,36 +35,96 @@ pub fn new(_: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix
 
 impl NveSphere {
     /// Half kick of v and omega; with `drift`, also the full position update in between.
+    /// Each particle's update is independent of the others, so the blocks may run on
+    /// several threads ([`crate::engine::parallel`]) with the same results.
     fn kick(&self, ctx: &mut StepContext, drift: bool) {
         let dtf = 0.5 * ctx.dt;
-        let dtfrot = dtf / SPHERE_INERTIA;
-        let dt = ctx.dt;
+        let k = Kick {
+            group_bit: self.group_bit,
+            dtf,
+            dtfrot: dtf / SPHERE_INERTIA,
+            dt: ctx.dt,
+            drift,
+        };
         let p = &mut *ctx.particles;
         let n = p.len();
-        // Columns cut to the same length: one bounds check per particle.
         let (mask, mass, radius) = (&p.mask[..n], &p.mass[..n], &p.radius[..n]);
         let (f, torque) = (&p.f[..n], &p.torque[..n]);
         let (x, v, omega) = (&mut p.x[..n], &mut p.v[..n], &mut p.omega[..n]);
+        if worth_threads(n) {
+            (
+                mask.par_chunks(BLOCK),
+                mass.par_chunks(BLOCK),
+                radius.par_chunks(BLOCK),
+                f.par_chunks(BLOCK),
+                torque.par_chunks(BLOCK),
+                x.par_chunks_mut(BLOCK),
+                v.par_chunks_mut(BLOCK),
+                omega.par_chunks_mut(BLOCK),
+            )
+                .into_par_iter()
+                .for_each(|(mask, mass, radius, f, torque, x, v, omega)| {
+                    k.block(mask, mass, radius, f, torque, x, v, omega)
+                });
+        } else {
+            k.block(mask, mass, radius, f, torque, x, v, omega);
+        }
+    }
+}
+
+/// The coefficients of one half step.
+#[derive(Clone, Copy)]
+struct Kick {
+    group_bit: u32,
+    /// dt/2 (s).
+    dtf: f64,
+    /// dtf / 0.4 (s).
+    dtfrot: f64,
+    /// dt (s).
+    dt: f64,
+    /// Whether positions advance too (first half).
+    drift: bool,
+}
+
+impl Kick {
+    /// The half step of a block of particles (the columns cut to the block, all of one
+    /// length: one bounds check per particle).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn block(
+        self,
+        mask: &[u32],
+        mass: &[f64],
+        radius: &[f64],
+        f: &[Vec3],
+        torque: &[Vec3],
+        x: &mut [Vec3],
+        v: &mut [Vec3],
+        omega: &mut [Vec3],
+    ) {
+        let n = mask.len();
+        let (mass, radius, f, torque) = (&mass[..n], &radius[..n], &f[..n], &torque[..n]);
+        let (x, v, omega) = (&mut x[..n], &mut v[..n], &mut omega[..n]);
         for i in 0..n {
             if mask[i] & self.group_bit == 0 {
                 continue;
             }
             let m = mass[i];
-            let dtfm = dtf / m;
+            let dtfm = self.dtf / m;
             let fi = f[i];
             let vi = &mut v[i];
             vi.x += dtfm * fi.x;
             vi.y += dtfm * fi.y;
             vi.z += dtfm * fi.z;
-            if drift {
+            if self.drift {
                 let vi = v[i];
                 let xi = &mut x[i];
-                xi.x += dt * vi.x;
-                xi.y += dt * vi.y;
-                xi.z += dt * vi.z;
+                xi.x += self.dt * vi.x;
+                xi.y += self.dt * vi.y;
+                xi.z += self.dt * vi.z;
             }
             let r = radius[i];
-            let dtirot = dtfrot / (r * r * m);
+            let dtirot = self.dtfrot / (r * r * m);
             let t = torque[i];
             let w = &mut omega[i];
             w.x += dtirot * t.x;
