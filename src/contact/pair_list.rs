@@ -99,11 +99,6 @@ impl Candidates {
         self.offsets.len() - 1
     }
 
-    /// Number of pairs.
-    pub fn len(&self) -> usize {
-        self.partners.len()
-    }
-
     /// The pairs `(owner, partner)`, row by row.
     pub fn pairs(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         self.offsets.windows(2).enumerate().flat_map(|(i, w)| {
@@ -111,11 +106,6 @@ impl Candidates {
                 .iter()
                 .map(move |&j| (i, j as usize))
         })
-    }
-
-    /// Whether there are no pairs.
-    pub fn is_empty(&self) -> bool {
-        self.partners.is_empty()
     }
 }
 

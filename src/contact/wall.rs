@@ -320,12 +320,6 @@ impl WallHistory {
         (&self.near, &mut self.values)
     }
 
-    /// The history of the particle with index `i`, if it is near.
-    pub fn row_of(&self, i: usize) -> Option<&[f64]> {
-        let r = self.near.binary_search(&i).ok()?;
-        Some(&self.values[r * self.width..(r + 1) * self.width])
-    }
-
     /// Makes `near` (ascending indices, from a neighbour build) the near particles: those
     /// that were near before keep their rows, the others start from zero, and the rows of
     /// particles no longer near are dropped.
@@ -725,15 +719,13 @@ mod tests {
         // particle 0 deleted, 4 and 3 swap places: new 0 = old 4, new 2 = old 3
         h.reorder(&[4, 2, 3, 1]);
         assert_eq!(h.near(), &[0, 2]);
-        assert_eq!(h.row_of(0), Some(&[4.0, 14.0][..]));
-        assert_eq!(h.row_of(2), Some(&[3.0, 13.0][..]));
-        assert_eq!(h.row_of(1), None);
+        assert_eq!(h.values(), &[4.0, 14.0, 3.0, 13.0]);
     }
 
     #[test]
     fn history_from_a_snapshot_in_either_layout() {
         let rows = WallHistory::from_parts(1, vec![0, 2], vec![5.0, 7.0]).unwrap();
-        assert_eq!(rows.row_of(2), Some(&[7.0][..]));
+        assert_eq!((rows.near(), rows.values()), (&[0, 2][..], &[5.0, 7.0][..]));
         let per_particle = WallHistory::from_parts(1, vec![0, 2], vec![5.0, 6.0, 7.0, 8.0]);
         assert_eq!(per_particle, Some(rows));
         assert_eq!(
