@@ -877,10 +877,7 @@ where
             dt,
             update: update_history,
         };
-        if !C::PER_PASS_STATE
-            && pairs.len() >= PARALLEL_MIN_PAIRS
-            && rayon::current_num_threads() > 1
-        {
+        if self.pairs_in_parallel(pairs) {
             self.compute_pairs_parallel(p, pairs, domain, step);
             return;
         }
@@ -949,6 +946,10 @@ where
             }
         }
         out
+    }
+
+    fn pairs_in_parallel(&self, pairs: &PairList) -> bool {
+        !C::PER_PASS_STATE && pairs.len() >= PARALLEL_MIN_PAIRS && rayon::current_num_threads() > 1
     }
 
     fn compute_wall(

@@ -107,6 +107,11 @@ pub trait ForceField: Send + Sync {
         WallHistory::new(self.history_len())
     }
 
+    /// Whether [`ForceField::compute_pairs`] over `pairs` runs on the rayon threads (then
+    /// the pool is awake in every step, and the per-particle loops use it too; see
+    /// [`crate::engine::parallel`]).
+    fn pairs_in_parallel(&self, pairs: &PairList) -> bool;
+
     /// The pair loop (LIGGGHTS `PairGran::compute`, newton off): for every listed pair in
     /// list order, evaluates the contact and adds `dF_i, dT_i` to particle i and
     /// `dF_j, dT_j` to particle j. `update_history = false` for the `run` setup force

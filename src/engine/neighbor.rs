@@ -8,7 +8,7 @@
 //! and `every`, as LIGGGHTS decides it.
 
 use super::domain::Domain;
-use super::parallel::{worth_threads, BLOCK};
+use super::parallel::BLOCK;
 use super::particles::{Particles, Vec3};
 use crate::contact::pair_list::Candidates;
 use rayon::prelude::*;
@@ -145,11 +145,12 @@ impl NeighborState {
             })
     }
 
-    /// Called once per step after the first half of integration: decides whether to rebuild.
+    /// Called once per step after the first half of integration: decides whether to rebuild
+    /// (on the rayon threads if `threads`, see [`super::parallel`]).
     /// The displacement test also catches non-finite positions. A forced rebuild, or a list
     /// built for another number of particles (insertion added some), happens at once,
     /// whatever `delay`, `every` and `once` say.
-    pub fn check(&mut self, settings: &NeighborSettings, p: &Particles) -> Check {
+    pub fn check(&mut self, settings: &NeighborSettings, p: &Particles, threads: bool) -> Check {
         self.ago += 1;
         if self.forced || self.is_stale(p) {
             self.builds += 1;
@@ -179,7 +180,7 @@ impl NeighborState {
                 }
                 (moved, finite)
             };
-            let (moved, finite) = if worth_threads(n) {
+            let (moved, finite) = if threads {
                 (0..n.div_ceil(BLOCK))
                     .into_par_iter()
                     .map(|b| scan(b * BLOCK..((b + 1) * BLOCK).min(n)))
@@ -433,7 +434,7 @@ mod tests {
                 density: 2500.0,
             });
         }
-        for delay in [0, 10] {
+        for (delay, threads) in [(0, false), (0, true), (10, false)] {
             let settings = NeighborSettings {
                 delay,
                 ..NeighborSettings::default()
@@ -442,10 +443,10 @@ mod tests {
             state.built(&p);
             let mut q = p.clone();
             q.x[1].y = f64::NAN;
-            assert_eq!(state.check(&settings, &q), Check::NotFinite(1));
+            assert_eq!(state.check(&settings, &q, threads), Check::NotFinite(1));
             q.x[1].y = 0.0;
             q.x[2].z = f64::INFINITY;
-            assert_eq!(state.check(&settings, &q), Check::NotFinite(2));
+            assert_eq!(state.check(&settings, &q, threads), Check::NotFinite(2));
         }
     }
 

@@ -25,6 +25,7 @@
 use super::domain::Boundary;
 use super::fix::{Message, Stages, StepContext, VariableSource};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
+use super::parallel::worth_threads;
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
 use crate::deck::diagnostic::{Diagnostic, Severity};
@@ -187,7 +188,15 @@ impl Simulation {
             self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
             self.pre_exchange(out, vars)?;
             let t = Instant::now();
-            match self.neighbor_state.check(&self.neighbor, &self.particles) {
+            let threads = worth_threads(
+                self.particles.len(),
+                self.pair.as_ref().and_then(|p| p.field.as_deref()),
+                self.pair.as_ref().and_then(|p| p.list.as_ref()),
+            );
+            match self
+                .neighbor_state
+                .check(&self.neighbor, &self.particles, threads)
+            {
                 Check::Keep => {}
                 Check::Rebuild => self.reneighbor(out, false)?,
                 Check::NotFinite(i) => {

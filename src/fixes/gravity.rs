@@ -5,7 +5,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
-use crate::engine::parallel::{worth_threads, BLOCK};
+use crate::engine::parallel::BLOCK;
 use crate::engine::particles::Vec3;
 use crate::engine::Simulation;
 use rayon::prelude::*;
@@ -83,6 +83,7 @@ impl Fix for Gravity {
     }
 
     fn post_force(&mut self, ctx: &mut StepContext) {
+        let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
         let n = p.len();
         let (a, bit) = (self.acceleration, self.group_bit);
@@ -95,7 +96,7 @@ impl Fix for Gravity {
                 }
             }
         };
-        if worth_threads(n) {
+        if threads {
             (
                 mask.par_chunks(BLOCK),
                 mass.par_chunks(BLOCK),

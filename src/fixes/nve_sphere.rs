@@ -10,7 +10,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
-use crate::engine::parallel::{worth_threads, BLOCK};
+use crate::engine::parallel::BLOCK;
 use crate::engine::particles::{Vec3, SPHERE_INERTIA};
 use crate::engine::Simulation;
 use rayon::prelude::*;
@@ -46,12 +46,13 @@ impl NveSphere {
             dt: ctx.dt,
             drift,
         };
+        let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
         let n = p.len();
         let (mask, mass, radius) = (&p.mask[..n], &p.mass[..n], &p.radius[..n]);
         let (f, torque) = (&p.f[..n], &p.torque[..n]);
         let (x, v, omega) = (&mut p.x[..n], &mut p.v[..n], &mut p.omega[..n]);
-        if worth_threads(n) {
+        if threads {
             (
                 mask.par_chunks(BLOCK),
                 mass.par_chunks(BLOCK),
