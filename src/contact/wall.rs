@@ -275,7 +275,7 @@ impl WallHistory {
     }
 
     /// A history from [`Self::near`], [`Self::values`] and the width, as a restart snapshot
-    /// stored it; `values` may also hold one row per particle (the layout before 2026-12-19),
+    /// stored it; `values` may also hold one row per particle (the layout before commit f376a57),
     /// of which the rows of `near` are kept. `None` if the lengths fit neither layout or
     /// `near` is not ascending.
     pub fn from_parts(width: usize, near: Vec<usize>, values: Vec<f64>) -> Option<Self> {
@@ -284,10 +284,8 @@ impl WallHistory {
         }
         let values = if values.len() == width * near.len() {
             values
-        } else if near
-            .last()
-            .is_some_and(|&i| (i + 1) * width <= values.len())
-            && values.len().is_multiple_of(width.max(1))
+        } else if values.len().is_multiple_of(width.max(1))
+            && near.last().is_none_or(|&i| (i + 1) * width <= values.len())
         {
             gather_rows(&values, width, &near)
         } else {
@@ -733,5 +731,9 @@ mod tests {
             None
         );
         assert_eq!(WallHistory::from_parts(1, vec![2, 0], vec![5.0, 7.0]), None);
+        // per particle, none near: no rows
+        let none_near = WallHistory::from_parts(2, Vec::new(), vec![1.0; 6]).unwrap();
+        assert!(none_near.values().is_empty());
+        assert_eq!(WallHistory::from_parts(2, vec![0], vec![1.0; 3]), None);
     }
 }

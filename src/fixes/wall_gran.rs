@@ -2,8 +2,8 @@
 //! (fix_wall_gran.html): a primitive wall (plane or cylinder) the particles collide with,
 //! using its own contact model and the material of atom type T. The contact law is the
 //! monomorphised kernel of [`crate::contact`]; the wall keeps the particles near it and
-//! their contact histories ([`WallHistory`]). With `temperature T` (and `fix heat/gran`) it also exchanges heat with the
-//! particles touching it ([`crate::fixes::heat::wall`]).
+//! their contact histories ([`WallHistory`]). With `temperature T` (and `fix heat/gran`)
+//! it also exchanges heat with the particles touching it ([`crate::fixes::heat::wall`]).
 
 use super::heat::wall::WallHeat;
 use super::FixHeader;
