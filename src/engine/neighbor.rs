@@ -224,6 +224,34 @@ fn first_not_finite(p: &Particles) -> Option<usize> {
         .position(|x| !(x.x.is_finite() && x.y.is_finite() && x.z.is_finite()))
 }
 
+/// The flat indices of cell `ci` and its neighbours (up to 27) in a grid of `cells` cells,
+/// wrapping around periodic dimensions of at least 3 cells, appended to `out`.
+fn stencil(ci: [usize; 3], cells: [usize; 3], domain: &Domain, out: &mut Vec<usize>) {
+    for dz in -1i64..=1 {
+        for dy in -1i64..=1 {
+            for dx in -1i64..=1 {
+                let mut c = [0usize; 3];
+                let mut valid = true;
+                for (d, off) in [dx, dy, dz].into_iter().enumerate() {
+                    let k = ci[d] as i64 + off;
+                    let m = cells[d] as i64;
+                    c[d] = if (0..m).contains(&k) {
+                        k as usize
+                    } else if domain.periodic(d) && m >= 3 {
+                        k.rem_euclid(m) as usize
+                    } else {
+                        valid = false;
+                        0
+                    };
+                }
+                if valid {
+                    out.push((c[2] * cells[1] + c[1]) * cells[0] + c[0]);
+                }
+            }
+        }
+    }
+}
+
 /// All pairs (i < j by index) whose centres are within `(R_i + R_j) * range + skin`, found
 /// with a cell list; periodic dimensions use the minimum image (the box must be at least
 /// twice the cutoff there, which [`cutoff_fits`] checks).
@@ -294,35 +322,18 @@ pub fn find_pairs(
     let order = PartnerOrder::new(domain, cutoff);
     let mut pairs = Candidates::new();
     let mut neighbours = Vec::with_capacity(27);
+    let mut stencil_of = None;
     let mut mine = Vec::new();
     for i in 0..n {
         let ci = cell_of(&p.x[i]);
-        neighbours.clear();
-        for dz in -1i64..=1 {
-            for dy in -1i64..=1 {
-                for dx in -1i64..=1 {
-                    let mut c = [0usize; 3];
-                    let mut valid = true;
-                    for (d, off) in [dx, dy, dz].into_iter().enumerate() {
-                        let k = ci[d] as i64 + off;
-                        let m = cells[d] as i64;
-                        c[d] = if (0..m).contains(&k) {
-                            k as usize
-                        } else if domain.periodic(d) && m >= 3 {
-                            k.rem_euclid(m) as usize
-                        } else {
-                            valid = false;
-                            0
-                        };
-                    }
-                    if valid {
-                        neighbours.push(flat(c));
-                    }
-                }
-            }
+        // The stencil of the previous particle's cell serves again (sorted particles come
+        // cell by cell). Its cells are distinct (a periodic dimension wraps only with at
+        // least 3 cells) and in any order: the row is sorted below.
+        if stencil_of != Some(ci) {
+            stencil_of = Some(ci);
+            neighbours.clear();
+            stencil(ci, cells, domain, &mut neighbours);
         }
-        neighbours.sort_unstable();
-        neighbours.dedup();
         mine.clear();
         for &c in &neighbours {
             // A cell's members are in increasing index order: the partners j > i are a tail.
