@@ -224,6 +224,12 @@ fn first_not_finite(p: &Particles) -> Option<usize> {
         .position(|x| !(x.x.is_finite() && x.y.is_finite() && x.z.is_finite()))
 }
 
+/// The flat index of cell `c` in a grid of `cells` cells, x fastest.
+#[inline(always)]
+fn flat_index(c: [usize; 3], cells: [usize; 3]) -> usize {
+    (c[2] * cells[1] + c[1]) * cells[0] + c[0]
+}
+
 /// The flat indices of cell `ci` and its neighbours (up to 27) in a grid of `cells` cells,
 /// wrapping around periodic dimensions of at least 3 cells, appended to `out`.
 fn stencil(ci: [usize; 3], cells: [usize; 3], domain: &Domain, out: &mut Vec<usize>) {
@@ -245,7 +251,7 @@ fn stencil(ci: [usize; 3], cells: [usize; 3], domain: &Domain, out: &mut Vec<usi
                     };
                 }
                 if valid {
-                    out.push((c[2] * cells[1] + c[1]) * cells[0] + c[0]);
+                    out.push(flat_index(c, cells));
                 }
             }
         }
@@ -302,11 +308,10 @@ pub fn find_pairs(
         }
         c
     };
-    let flat = |c: [usize; 3]| (c[2] * cells[1] + c[1]) * cells[0] + c[0];
     // Counting sort of particles into cells (each cell's members in increasing index order).
     let total = cells[0] * cells[1] * cells[2];
     let mut start = vec![0usize; total + 1];
-    let home: Vec<usize> = p.x.iter().map(|x| flat(cell_of(x))).collect();
+    let home: Vec<usize> = p.x.iter().map(|x| flat_index(cell_of(x), cells)).collect();
     for &c in &home {
         start[c + 1] += 1;
     }
