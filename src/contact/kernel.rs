@@ -7,12 +7,15 @@
 //! the contact loop has no dynamic dispatch.
 
 use super::cohesion::CohesionModel;
-use super::normal::NormalModel;
+use super::materials::PairTable;
+use super::normal::{damped_spring, Hertz, NormalModel};
 use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
+use super::real::{per_component, per_lane, Mask4, Real, F4, LANES};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
 use super::spec::ModelSpec;
 use super::surface;
+use super::tangential::history::shear_spring;
 use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot, PairContact};
@@ -307,6 +310,28 @@ impl<'a> Sink<'a> {
     }
 }
 
+/// The models of the kernel's packed path ([`Kernel::packed_models`]) and their type-pair
+/// tables: `Y*`, `G*`, `β` of [`Hertz`] and `μ` of [`super::tangential::History`], each in every lane if the
+/// simulation has one atom type.
+#[derive(Clone, Copy)]
+struct Packed<'a> {
+    hertz: &'a Hertz,
+    tables: [&'a PairTable; 4],
+    uniform: Option<[F4; 4]>,
+}
+
+/// What [`Kernel::packed`] gives for its four contacts: whether each touches, the force
+/// and torque increments on i and j of those that do (components by lane), and their new
+/// shear displacements (m), which the caller stores when updating histories.
+struct PackedOut {
+    touch: [bool; LANES],
+    fi: [[f64; LANES]; 3],
+    ti: [[f64; LANES]; 3],
+    fj: [[f64; LANES]; 3],
+    tj: [[f64; LANES]; 3],
+    u: [[f64; LANES]; 3],
+}
+
 /// One combination of sub-models. The history block of a contact is laid out
 /// `[normal | cohesion | tangential | rolling]`.
 #[derive(Clone, Debug)]
@@ -507,6 +532,7 @@ where
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::default();
+        let packed = self.packed_models();
         let mut entry = 0;
         let mut interacting = 0;
         for i in rows {
@@ -521,7 +547,46 @@ where
             let (mut fi, mut ti) = sink.get(i);
             for chunk in row.chunks(ROW_CHUNK) {
                 Self::row_geometry::<SELECT>(&mut geometry, domain, view, ff, i, chunk);
-                for s in geometry.selection() {
+                let selected = geometry.selection();
+                let mut first = 0;
+                if let (false, Some(models)) = (SELECT, packed) {
+                    // Whole groups of LANES partners at once, the rest below. (An
+                    // unselected chunk's entries are consecutive; packing the scattered
+                    // partners of selected chunks cost more than it saved: settle bench
+                    // deck, 3 % more instructions.)
+                    while first + LANES <= selected.end {
+                        let js = per_lane(|l| chunk[first + l] as usize);
+                        let e0 = entry + first;
+                        let out =
+                            self.packed(models, view, i, &js, &geometry, first, history, e0, step);
+                        let lane =
+                            |v: &[[f64; LANES]; 3], l: usize| Vec3::new(v[0][l], v[1][l], v[2][l]);
+                        for (l, &j) in js.iter().enumerate() {
+                            let e = e0 + l;
+                            if let Some(t) = touching.as_deref_mut() {
+                                t[e] = out.touch[l];
+                            }
+                            if !out.touch[l] {
+                                continue;
+                            }
+                            interacting += 1;
+                            if step.update {
+                                let u = [out.u[0][l], out.u[1][l], out.u[2][l]];
+                                history[e * 3..e * 3 + 3].copy_from_slice(&u);
+                            }
+                            let (dfi, dti) = (lane(&out.fi, l), lane(&out.ti, l));
+                            if owned {
+                                fi += dfi;
+                                ti += dti;
+                            } else {
+                                sink.later.push((i, dfi, dti));
+                            }
+                            sink.add(j, lane(&out.fj, l), lane(&out.tj, l));
+                        }
+                        first += LANES;
+                    }
+                }
+                for s in selected.skip(first) {
                     let g = geometry.get(s);
                     let (k, j) = if SELECT {
                         (geometry.k[s], geometry.j[s])
@@ -553,6 +618,138 @@ where
             }
         }
         interacting
+    }
+
+    /// The models of the packed path, if this kernel's combination is one it evaluates:
+    /// `hertz` with `tangential history`, no rolling resistance, no cohesion (then the
+    /// history block is the shear displacement alone and nothing acts beyond contact).
+    #[inline(always)]
+    fn packed_models(&self) -> Option<Packed<'_>> {
+        if !(R::OFF && C::OFF && Self::HISTORY_LEN == 3 && T::HISTORY.len() == 3) {
+            return None;
+        }
+        if self.range_factor != 1.0 {
+            return None;
+        }
+        let (hertz, shear) = (self.normal.as_hertz()?, self.tangential.as_history()?);
+        let tables = [&hertz.yeff, &hertz.geff, &hertz.beta, &shear.friction];
+        Some(Packed {
+            hertz,
+            uniform: (self.ntypes == 1).then(|| tables.map(|t| F4::splat(t.at(0)))),
+            tables,
+        })
+    }
+
+    /// [`LANES`] contacts of particle i at once, the packed path of [`Kernel::pair`] for
+    /// the combination [`Kernel::packed_models`] accepts: the partners `js`, whose
+    /// geometries are the partners `first..` of `geometry` and whose entries (histories)
+    /// are `e0..`. The same formulas as the scalar models' ([`surface::pair_motion`],
+    /// [`Hertz::coefficients`], [`damped_spring`], [`shear_spring`]), then the sums of
+    /// [`Forces::add_normal`] and [`Forces::add_tangential`] from zero, for four
+    /// contacts per instruction: each lane's results are bitwise the scalar path's.
+    /// Returns which lanes touch and their forces; a lane that does not touch keeps its
+    /// history (as the scalar path leaves a pair apart).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn packed(
+        &self,
+        packed: Packed,
+        p: &View,
+        i: usize,
+        js: &[usize; LANES],
+        geometry: &ChunkGeometry,
+        first: usize,
+        history: &[f64],
+        e0: usize,
+        step: Step,
+    ) -> PackedOut {
+        let at = |column: &[f64]| F4::from_fn(|l| column[js[l]]);
+        let xyz = |column: &[Vec3]| {
+            [
+                F4::from_fn(|l| column[js[l]].x),
+                F4::from_fn(|l| column[js[l]].y),
+                F4::from_fn(|l| column[js[l]].z),
+            ]
+        };
+        let chunk = |column: &[f64; ROW_CHUNK]| F4::from_fn(|l| column[first + l]);
+        let own = |v: &Vec3| [F4::splat(v.x), F4::splat(v.y), F4::splat(v.z)];
+        let (radi, mi) = (F4::splat(p.radius[i]), F4::splat(p.mass[i]));
+        let (radj, mj) = (at(p.radius), at(p.mass));
+        let d = [
+            chunk(&geometry.dx),
+            chunk(&geometry.dy),
+            chunk(&geometry.dz),
+        ];
+        let (rsq, r, rinv) = (
+            chunk(&geometry.rsq),
+            chunk(&geometry.r),
+            chunk(&geometry.rinv),
+        );
+        let radsum = radi + radj;
+        let touch = rsq.lt(radsum * radsum);
+        let reff = radi * radj / (radi + radj);
+        // m* as `effective_mass` gives it: a frozen partner counts as infinitely heavy.
+        let mut meff = mi * mj / (mi + mj);
+        if self.frozen_bit != 0 {
+            let frozen = |x: usize| p.mask[x] & self.frozen_bit != 0;
+            meff = F4::select(Mask4::from_fn(|_| frozen(i)), mj, meff);
+            meff = F4::select(Mask4::from_fn(|l| frozen(js[l])), mi, meff);
+        }
+        let motion = surface::pair_motion(
+            d,
+            r,
+            rinv,
+            radi,
+            radj,
+            radsum,
+            own(&p.v[i]),
+            xyz(p.v),
+            own(&p.omega[i]),
+            xyz(p.omega),
+        );
+        let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
+            let itype = p.kind[i] as usize - 1;
+            let tp = per_lane(|l| itype * self.ntypes + (p.kind[js[l]] as usize - 1));
+            packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
+        });
+        let hertz = packed.hertz;
+        let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
+        let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
+        let h = <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
+        let u = per_component(|c| F4::from_fn(|l| h[3 * l + c]));
+        let (ft, u) = shear_spring(
+            u,
+            motion.en,
+            motion.vtr,
+            k.kt,
+            k.gammat,
+            friction,
+            fn_,
+            F4::splat(step.dt),
+            step.update,
+        );
+        // Forces::add_normal, then Forces::add_tangential, into zeros.
+        let n = motion.en;
+        let zero = F4::splat(0.0);
+        let fnn: [F4; 3] = per_component(|c| fn_ * n[c]);
+        let tor = [
+            n[1] * ft[2] - n[2] * ft[1],
+            n[2] * ft[0] - n[0] * ft[2],
+            n[0] * ft[1] - n[1] * ft[0],
+        ];
+        let fi: [F4; 3] = per_component(|c| (zero + fnn[c]) + ft[c]);
+        let fj: [F4; 3] = per_component(|c| (zero + -fnn[c]) + -ft[c]);
+        let ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
+        let tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
+        let lanes = |v: &[F4; 3]| per_component(|c| v[c].lanes());
+        PackedOut {
+            touch: touch.lanes(),
+            fi: lanes(&fi),
+            ti: lanes(&ti),
+            fj: lanes(&fj),
+            tj: lanes(&tj),
+            u: lanes(&u),
+        }
     }
 
     /// Whether a force pass over `pairs` selects the partners in the interaction range

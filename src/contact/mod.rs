@@ -21,6 +21,7 @@ pub mod kernel;
 pub mod materials;
 pub mod normal;
 pub mod pair_list;
+pub mod real;
 pub mod record;
 pub mod rolling;
 pub mod spec;

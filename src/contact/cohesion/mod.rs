@@ -38,6 +38,9 @@ use crate::engine::particles::Particles;
 pub trait CohesionModel: Send + Sync + 'static {
     /// The model's name as written after `cohesion`.
     const NAME: &'static str;
+    /// Whether this is the `off` model, which adds nothing (the kernel's packed path
+    /// evaluates only contacts without rolling resistance and cohesion).
+    const OFF: bool = false;
     /// The per-contact history values this model keeps.
     const HISTORY: &'static [HistorySlot] = &[];
     /// Per-pass working data (per-particle snapshots, flux accumulators).

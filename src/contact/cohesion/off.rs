@@ -9,6 +9,7 @@ pub struct CohesionOff;
 
 impl CohesionModel for CohesionOff {
     const NAME: &'static str = "off";
+    const OFF: bool = true;
     type Scratch = ();
 
     #[inline(always)]

@@ -3,6 +3,7 @@
 
 use super::{damped_spring, NormalModel};
 use crate::contact::materials::{Materials, PairTable, SQRT_FIVE_OVER_SIX};
+use crate::contact::real::Real;
 use crate::contact::record::Contact;
 use crate::contact::spec::ModelOptions;
 
@@ -38,30 +39,77 @@ impl Hertz {
     }
 }
 
+/// The stiffnesses (N/m) and damping coefficients (kg/s) of a Hertz contact.
+#[derive(Clone, Copy, Debug)]
+pub struct Coefficients<R> {
+    /// `kn`.
+    pub kn: R,
+    /// `kt`.
+    pub kt: R,
+    /// `gamman`.
+    pub gamman: R,
+    /// `gammat`.
+    pub gammat: R,
+}
+
+impl Hertz {
+    /// The coefficients of doc 1.2 for `Y*`, `G*`, `β` of the type pair, `R*` (m), `m*`
+    /// (kg) and the overlap `δ` (m), each product evaluated left to right as written on
+    /// [`Hertz`]; for one contact or several ([`Real`]).
+    #[inline(always)]
+    pub fn coefficients<R: Real>(
+        &self,
+        yeff: R,
+        geff: R,
+        beta: R,
+        reff: R,
+        meff: R,
+        deltan: R,
+    ) -> Coefficients<R> {
+        let sqrtval = (reff * deltan).sqrt();
+        let sn = R::splat(2.0) * yeff * sqrtval;
+        let st = R::splat(8.0) * geff * sqrtval;
+        let kn = R::splat(4.0 / 3.0) * yeff * sqrtval;
+        let kt = st;
+        let damping = R::splat(-2.0 * SQRT_FIVE_OVER_SIX) * beta;
+        let gamman = damping * (sn * meff).sqrt();
+        let gammat = if self.tangential_damping {
+            damping * (st * meff).sqrt()
+        } else {
+            R::splat(0.0)
+        };
+        Coefficients {
+            kn,
+            kt,
+            gamman,
+            gammat,
+        }
+    }
+}
+
 impl NormalModel for Hertz {
     const NAME: &'static str = "hertz";
 
     #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
-        let yeff = self.yeff.at(c.tp);
-        let geff = self.geff.at(c.tp);
-        let beta = self.beta.at(c.tp);
-        let sqrtval = (c.reff * c.deltan).sqrt();
-        let sn = 2.0 * yeff * sqrtval;
-        let st = 8.0 * geff * sqrtval;
-        let kn = 4.0 / 3.0 * yeff * sqrtval;
-        let kt = st;
-        let gamman = -2.0 * SQRT_FIVE_OVER_SIX * beta * (sn * c.meff).sqrt();
-        let gammat = if self.tangential_damping {
-            -2.0 * SQRT_FIVE_OVER_SIX * beta * (st * c.meff).sqrt()
-        } else {
-            0.0
-        };
-        c.fn_ = damped_spring(gamman, c.vn, kn, c.deltan, self.limit_force);
-        c.kn = kn;
-        c.kt = kt;
-        c.gamman = gamman;
-        c.gammat = gammat;
+        let tp = c.tp;
+        let k = self.coefficients(
+            self.yeff.at(tp),
+            self.geff.at(tp),
+            self.beta.at(tp),
+            c.reff,
+            c.meff,
+            c.deltan,
+        );
+        c.fn_ = damped_spring(k.gamman, c.vn, k.kn, c.deltan, self.limit_force);
+        c.kn = k.kn;
+        c.kt = k.kt;
+        c.gamman = k.gamman;
+        c.gammat = k.gammat;
+    }
+
+    fn as_hertz(&self) -> Option<&Hertz> {
+        Some(self)
     }
 
     fn stress_strain_exponent(&self) -> f64 {

@@ -16,6 +16,7 @@ pub use hooke::Hooke;
 pub use hooke_hysteresis::HookeHysteresis;
 pub use hooke_stiffness::HookeStiffness;
 
+use super::real::Real;
 use super::record::Contact;
 use super::HistorySlot;
 
@@ -46,17 +47,23 @@ pub trait NormalModel: Send + Sync + 'static {
     fn effective_youngs_modulus(&self, _tp: usize) -> Option<f64> {
         None
     }
+
+    /// This model as the Hertz model, whose formulas the kernel also evaluates four
+    /// contacts at a time; `None` for the others.
+    fn as_hertz(&self) -> Option<&Hertz> {
+        None
+    }
 }
 
 /// `Fn = (-gamman v_n) + kn δ`, set to 0 when negative if `limit_force` (doc 1.3):
 /// the damping term first, then the elastic term, then summed.
 #[inline(always)]
-pub fn damped_spring(gamman: f64, vn: f64, kn: f64, deltan: f64, limit_force: bool) -> f64 {
+pub fn damped_spring<R: Real>(gamman: R, vn: R, kn: R, deltan: R, limit_force: bool) -> R {
     let damping = -gamman * vn;
     let elastic = kn * deltan;
     let f = damping + elastic;
-    if limit_force && f < 0.0 {
-        0.0
+    if limit_force {
+        R::select(f.lt(R::splat(0.0)), R::splat(0.0), f)
     } else {
         f
     }

@@ -21,6 +21,9 @@ use super::HistorySlot;
 pub trait RollingModel: Send + Sync + 'static {
     /// The model's name as written after `rolling_friction`.
     const NAME: &'static str;
+    /// Whether this is the `off` model, which adds nothing (the kernel's packed path
+    /// evaluates only contacts without rolling resistance and cohesion).
+    const OFF: bool = false;
     /// The per-contact history values this model keeps.
     const HISTORY: &'static [HistorySlot] = &[];
 

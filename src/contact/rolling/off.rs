@@ -9,6 +9,7 @@ pub struct RollingOff;
 
 impl RollingModel for RollingOff {
     const NAME: &'static str = "off";
+    const OFF: bool = true;
 
     #[inline(always)]
     fn touching(&self, _c: &Contact, _history: &mut [f64], _acc: &mut Forces) {}

@@ -3,6 +3,7 @@
 
 use super::TangentialModel;
 use crate::contact::materials::{Materials, PairTable};
+use crate::contact::real::{per_component, Real};
 use crate::contact::record::{Contact, Forces};
 use crate::contact::HistorySlot;
 use crate::engine::particles::Vec3;
@@ -43,49 +44,76 @@ impl TangentialModel for History {
 
     #[inline(always)]
     fn touching(&self, c: &Contact, history: &mut [f64], acc: &mut Forces) {
-        let n = c.en;
-        let mut u = [history[0], history[1], history[2]];
-        if c.update {
-            u[0] += c.vtr.x * c.dt;
-            u[1] += c.vtr.y * c.dt;
-            u[2] += c.vtr.z * c.dt;
-            let rsht = u[0] * n.x + u[1] * n.y + u[2] * n.z;
-            u[0] -= rsht * n.x;
-            u[1] -= rsht * n.y;
-            u[2] -= rsht * n.z;
-        }
-        let shrmag = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-        let kt = c.kt;
-        let mut ft = [-(kt * u[0]), -(kt * u[1]), -(kt * u[2])];
-        let xmu = self.friction.at(c.tp);
-        let fn_abs = c.fn_.abs();
-        if kt * shrmag > xmu * fn_abs {
-            if shrmag != 0.0 {
-                let ratio = xmu * fn_abs / (kt * shrmag);
-                ft[0] *= ratio;
-                ft[1] *= ratio;
-                ft[2] *= ratio;
-                if c.update {
-                    u[0] = -ft[0] / kt;
-                    u[1] = -ft[1] / kt;
-                    u[2] = -ft[2] / kt;
-                }
-            } else {
-                ft = [0.0; 3];
-            }
-        } else {
-            ft[0] -= c.gammat * c.vtr.x;
-            ft[1] -= c.gammat * c.vtr.y;
-            ft[2] -= c.gammat * c.vtr.z;
-        }
+        let v = |a: &Vec3| [a.x, a.y, a.z];
+        let (ft, u) = shear_spring(
+            [history[0], history[1], history[2]],
+            v(&c.en),
+            v(&c.vtr),
+            c.kt,
+            c.gammat,
+            self.friction.at(c.tp),
+            c.fn_,
+            c.dt,
+            c.update,
+        );
         if c.update {
             history[..3].copy_from_slice(&u);
         }
         acc.add_tangential(c, Vec3::new(ft[0], ft[1], ft[2]));
     }
 
+    fn as_history(&self) -> Option<&History> {
+        Some(self)
+    }
+
     #[inline(always)]
     fn close(&self, history: &mut [f64]) {
         history[..3].fill(0.0);
     }
+}
+
+/// Steps 1–3 of [`History`] for the stored shear displacement `u` (m), the unit normal `n`,
+/// the tangential velocity `v_tr` (m/s), `kt` (N/m), `gammat` (kg/s), `μ`, `Fn` (N) and
+/// the time step `dt` (s), for one contact or several ([`Real`]): returns `Ft` (N) and
+/// the new `u`, which the caller stores if `update`. One contact computes the outcome of
+/// the Coulomb test it takes; four compute both and select ([`Real::select3`]).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn shear_spring<R: Real>(
+    u: [R; 3],
+    n: [R; 3],
+    vtr: [R; 3],
+    kt: R,
+    gammat: R,
+    xmu: R,
+    fn_: R,
+    dt: R,
+    update: bool,
+) -> ([R; 3], [R; 3]) {
+    let mut u = u;
+    if update {
+        for k in 0..3 {
+            u[k] = u[k] + vtr[k] * dt;
+        }
+        let rsht = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+        for k in 0..3 {
+            u[k] = u[k] - rsht * n[k];
+        }
+    }
+    let shrmag = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+    let fn_abs = fn_.abs();
+    let sliding = (kt * shrmag).gt(xmu * fn_abs);
+    let moving = shrmag.ne(R::splat(0.0));
+    let ft = R::select3(
+        sliding,
+        || {
+            let ratio = xmu * fn_abs / (kt * shrmag);
+            per_component(|k| R::select(moving, -(kt * u[k]) * ratio, R::splat(0.0)))
+        },
+        || per_component(|k| -(kt * u[k]) - gammat * vtr[k]),
+    );
+    if update {
+        u = R::select3(sliding & moving, || per_component(|k| -ft[k] / kt), || u);
+    }
+    (ft, u)
 }

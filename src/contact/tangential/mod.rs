@@ -26,4 +26,10 @@ pub trait TangentialModel: Send + Sync + 'static {
     /// LIGGGHTS's `surfacesClose` hook for a near, non-touching contact.
     #[inline(always)]
     fn close(&self, _history: &mut [f64]) {}
+
+    /// This model as the shear-history model, whose formulas the kernel also evaluates
+    /// four contacts at a time; `None` for the others.
+    fn as_history(&self) -> Option<&History> {
+        None
+    }
 }
