@@ -2,12 +2,27 @@
 //! overlapping particles run with one and with two threads prints identical 17-digit thermo
 //! values. 864 particles (about 4000 listed pairs) are above the pair loop's parallel
 //! threshold of 2048 pairs; 8788 are also above the per-particle loops' threshold of 8192
-//! particles (nve/sphere, gravity, the neighbour-list check; `engine::parallel`).
+//! particles (nve/sphere, gravity, the neighbour-list check; `engine::parallel`). A sparse
+//! jittered bed, whose listed pairs mostly do not touch, takes the pair loop's selecting
+//! path (`Kernel::selects`) instead.
 
 mod common;
 
-/// The deck with the lattice filling a cube of side `fill` (m) in a box 0.4 mm larger.
-fn deck(fill: f64) -> String {
+/// The dense bed: FCC, spacing 2.8 mm (nearest neighbours 1.98 mm apart), diameter 2 mm.
+const DENSE: &str = "lattice fcc 0.0028 origin 0.25 0.25 0.25";
+
+/// The sparse bed: simple cubic, spacing 2.1 mm (gaps of 0.1 mm, within the skin), jittered
+/// by up to 0.1 mm per coordinate so that a few pairs overlap.
+const SPARSE: &str = "lattice sc 0.0021 origin 0.25 0.25 0.25";
+
+/// The deck with the `lattice` filling a cube of side `fill` (m) in a box 0.4 mm larger,
+/// jittered if sparse.
+fn deck(fill: f64, lattice: &str) -> String {
+    let jitter = if lattice == SPARSE {
+        "displace_atoms  all random 0.0001 0.0001 0.0001 15485863 units box"
+    } else {
+        ""
+    };
     let hi = fill + 0.0004;
     format!(
         "
@@ -27,9 +42,10 @@ pair_coeff      * *
 timestep        1e-5
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix wz1 all wall/gran model hertz tangential history primitive type 1 zplane -0.0002
-lattice         fcc 0.0028 origin 0.25 0.25 0.25
+{lattice}
 region          fill block 0 {fill} 0 {fill} 0 {fill} units box
 create_atoms    1 region fill
+{jitter}
 set             group all diameter 0.00200 density 2500
 velocity        all set 0.01 0 -0.02 units box
 set             atom 7 vx 0.3
@@ -45,9 +61,9 @@ run             200
     )
 }
 
-fn thermo_lines(fill: f64, threads: &str) -> Vec<String> {
+fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.deck"), deck(fill)).unwrap();
+    std::fs::write(dir.path().join("in.deck"), deck(fill, lattice)).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
         .args(["-in", "in.deck", "-log", "none"])
         .env("RAYON_NUM_THREADS", threads)
@@ -74,9 +90,9 @@ fn thermo_lines(fill: f64, threads: &str) -> Vec<String> {
 }
 
 /// Runs the bed with `atoms` particles on one and two threads and compares.
-fn check(fill: f64, atoms: &str) {
-    let one = thermo_lines(fill, "1");
-    let two = thermo_lines(fill, "2");
+fn check(fill: f64, lattice: &str, atoms: &str) {
+    let one = thermo_lines(fill, lattice, "1");
+    let two = thermo_lines(fill, lattice, "2");
     assert_eq!(one, two);
     assert_eq!(one[1].split_whitespace().nth(1), Some(atoms));
     // The deck really has contacts: the kinetic energy changes from its initial value.
@@ -88,10 +104,15 @@ fn check(fill: f64, atoms: &str) {
 
 #[test]
 fn one_and_two_threads_give_bitwise_identical_trajectories() {
-    check(0.0162, "864");
+    check(0.0162, DENSE, "864");
 }
 
 #[test]
 fn one_and_two_threads_agree_with_the_per_particle_loops_parallel() {
-    check(0.0358, "8788");
+    check(0.0358, DENSE, "8788");
+}
+
+#[test]
+fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
+    check(0.0252, SPARSE, "1728");
 }

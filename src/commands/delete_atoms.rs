@@ -13,7 +13,7 @@
 //! no effect (granular particles have no molecules). Prints
 //! `Deleted N atoms, new total = M`.
 
-use crate::contact::kernel::pair_delta;
+use crate::contact::geometry::pair_delta;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::neighbor::{find_pairs, NeighborSettings};

@@ -8,7 +8,7 @@
 //! displaced, they come from a fresh neighbour search.
 
 use super::{Compute, ComputeHeader};
-use crate::contact::kernel::pair_delta;
+use crate::contact::geometry::pair_delta;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::neighbor::find_pairs;

@@ -7,6 +7,7 @@
 //! the contact loop has no dynamic dispatch.
 
 use super::cohesion::CohesionModel;
+use super::geometry::{pair_delta, ChunkGeometry, Geometry, ENTRY_CHUNK, ROW_CHUNK};
 use super::materials::PairTable;
 use super::normal::{damped_spring, Hertz, NormalModel};
 use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
@@ -36,123 +37,6 @@ pub struct Step {
     /// Whether histories are updated: false for the `run` setup force (LIGGGHTS
     /// `shearupdate = 0`, doc 7.3), true inside a run.
     pub update: bool,
-}
-
-/// `d = x_i - x_j` as LIGGGHTS computes it against a ghost image: in a periodic dimension
-/// where the minimum image is another image of j, `d_k = x_i,k - (x_j,k ± L_k)` (the ghost
-/// coordinate is `x_j + L` rounded first, as LAMMPS's border communication does); otherwise
-/// the plain difference (m).
-#[inline(always)]
-pub fn pair_delta(domain: &Domain, xi: &Vec3, xj: &Vec3) -> Vec3 {
-    let mut d = Vec3::new(xi.x - xj.x, xi.y - xj.y, xi.z - xj.z);
-    if !(domain.periodic(0) || domain.periodic(1) || domain.periodic(2)) {
-        return d;
-    }
-    let wrapped = domain.minimum_image(d);
-    let l = domain.lengths();
-    for k in 0..3 {
-        if wrapped[k] != d[k] {
-            let shift = if wrapped[k] < d[k] { l[k] } else { -l[k] };
-            d[k] = xi[k] - (xj[k] + shift);
-        }
-    }
-    d
-}
-
-/// Partners of a row whose [`Geometry`] is computed together, before their contacts are
-/// evaluated: the square roots and divisions of a chunk are independent of each other (and
-/// the loops vectorise), instead of heading every contact's chain of dependent operations
-/// (dense bench deck, one thread: about 5 % less loop time, from few runs on a noisy machine).
-const ROW_CHUNK: usize = 16;
-
-/// The separation of a pair: `d = x_i - x_j` (m, see [`pair_delta`]), `rsq = d_x² + d_y² +
-/// d_z²` (m², summed in that order), `r = sqrt(rsq)` (m) and `rinv = 1 / r` (1/m). `r` and
-/// `rinv` are computed for every candidate, touching or not; a pair that does not interact
-/// never reads them.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Geometry {
-    /// `d = x_i - x_j` (m).
-    pub delta: Vec3,
-    /// `|d|²` (m²).
-    pub rsq: f64,
-    /// `|d|` (m).
-    pub r: f64,
-    /// `1 / |d|` (1/m).
-    pub rinv: f64,
-}
-
-impl Geometry {
-    /// The geometry of one separation `delta`.
-    #[inline(always)]
-    pub fn new(delta: Vec3) -> Self {
-        let rsq = delta.x * delta.x + delta.y * delta.y + delta.z * delta.z;
-        let r = rsq.sqrt();
-        Geometry {
-            delta,
-            rsq,
-            r,
-            rinv: 1.0 / r,
-        }
-    }
-}
-
-/// The partners of one particle's chunk of up to [`ROW_CHUNK`] entries that lie within the
-/// interaction range, with their [`Geometry`], compacted in entry order (structure of
-/// arrays): the square roots and divisions of the selected partners compile to packed
-/// instructions (`sqrtpd`, `divpd`, which round as the scalar ones do), and a candidate
-/// out of range costs none of them (the settle and heat_liquid bench decks: most candidates
-/// of a falling bed are apart).
-#[derive(Clone, Copy)]
-struct ChunkGeometry {
-    /// The number of selected partners; selected partner s has the entry index `k[s]` in
-    /// its chunk and the particle index `j[s]` (written only when selecting; otherwise
-    /// every entry is selected, s = k).
-    selected: usize,
-    k: [usize; ROW_CHUNK],
-    j: [usize; ROW_CHUNK],
-    dx: [f64; ROW_CHUNK],
-    dy: [f64; ROW_CHUNK],
-    dz: [f64; ROW_CHUNK],
-    rsq: [f64; ROW_CHUNK],
-    r: [f64; ROW_CHUNK],
-    rinv: [f64; ROW_CHUNK],
-}
-
-impl Default for ChunkGeometry {
-    fn default() -> Self {
-        let zero = [0.0; ROW_CHUNK];
-        ChunkGeometry {
-            selected: 0,
-            k: [0; ROW_CHUNK],
-            j: [0; ROW_CHUNK],
-            dx: zero,
-            dy: zero,
-            dz: zero,
-            rsq: zero,
-            r: zero,
-            rinv: zero,
-        }
-    }
-}
-
-impl ChunkGeometry {
-    /// The indices `0..selected`, bounded by [`ROW_CHUNK`] so that the compiler drops the
-    /// bounds checks of [`ChunkGeometry::get`].
-    #[inline(always)]
-    fn selection(&self) -> Range<usize> {
-        0..self.selected.min(ROW_CHUNK)
-    }
-
-    /// The geometry of selected partner s.
-    #[inline(always)]
-    fn get(&self, s: usize) -> Geometry {
-        Geometry {
-            delta: Vec3::new(self.dx[s], self.dy[s], self.dz[s]),
-            rsq: self.rsq[s],
-            r: self.r[s],
-            rinv: self.rinv[s],
-        }
-    }
 }
 
 /// The particle columns the pair loop reads, each sliced to the number of particles, so
@@ -244,6 +128,15 @@ impl<'a> EntryState<'a> {
             },
         )
     }
+}
+
+/// The pair list's arrays a block of rows reads: the CSR row offsets and partners, and
+/// each entry's owner (row) if made ([`PairList::parts_mut`]).
+#[derive(Clone, Copy)]
+struct RowLists<'a> {
+    offsets: &'a [usize],
+    partners: &'a [u32],
+    owners: Option<&'a [u32]>,
 }
 
 /// Where a block of rows adds its force and torque contributions: in place into `f`,
@@ -407,13 +300,19 @@ where
                 ListParts {
                     offsets,
                     partners,
+                    owners,
                     history,
                     history_len,
                     touching,
                 },
             split,
             buffers,
-        } = pairs.parallel_parts(threads);
+        } = pairs.parallel_parts(threads, select);
+        let lists = RowLists {
+            offsets,
+            partners,
+            owners,
+        };
         let mut state = EntryState { history, touching };
         assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
@@ -446,8 +345,7 @@ where
                 self.rows(
                     &view,
                     domain,
-                    offsets,
-                    partners,
+                    lists,
                     rows,
                     state,
                     &mut scratch,
@@ -475,18 +373,18 @@ where
         pairs.set_interacting(interacting);
     }
 
-    /// The contacts of the rows `rows` (their entries' `state`, in entry order), each row
-    /// in chunks of [`ROW_CHUNK`] partners whose [`Geometry`] is computed first, of those in
-    /// the interaction range if `select` (see [`Kernel::selects`]); every contribution goes
-    /// to `sink` in entry order. Returns the number of entries that produced forces.
+    /// The contacts of the rows `rows` (their entries' `state`, in entry order): those in
+    /// the interaction range selected first if `select` ([`Kernel::selects`],
+    /// [`Kernel::entries_selected`]), else every entry evaluated ([`Kernel::rows_all`]);
+    /// every contribution goes to `sink` in entry order. `owners` gives each entry's row
+    /// (needed when selecting). Returns the number of entries that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn rows(
         &self,
         view: &View,
         domain: &Domain,
-        offsets: &[usize],
-        partners: &[u32],
+        lists: RowLists,
         rows: Range<usize>,
         state: EntryState,
         scratch: &mut C::Scratch,
@@ -494,21 +392,30 @@ where
         select: bool,
         sink: &mut Sink,
     ) -> usize {
+        let RowLists {
+            offsets,
+            partners,
+            owners,
+        } = lists;
         if select {
-            self.rows_with::<true>(
-                view, domain, offsets, partners, rows, state, scratch, step, sink,
+            let entries = offsets[rows.start]..offsets[rows.end];
+            let owners = owners.expect("entry owners are made for a selecting pass");
+            self.entries_selected(
+                view, domain, owners, partners, entries, state, scratch, step, sink,
             )
         } else {
-            self.rows_with::<false>(
+            self.rows_all(
                 view, domain, offsets, partners, rows, state, scratch, step, sink,
             )
         }
     }
 
-    /// [`Kernel::rows`] with the choice of loop fixed at compile time.
+    /// Every entry of the rows `rows`, each row in chunks of [`ROW_CHUNK`] partners whose
+    /// [`Geometry`] is computed first; groups of [`LANES`] partners go through the packed
+    /// path when the combination has one ([`Kernel::packed_models`]).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn rows_with<const SELECT: bool>(
+    fn rows_all(
         &self,
         view: &View,
         domain: &Domain,
@@ -524,14 +431,10 @@ where
             history,
             mut touching,
         } = state;
-        // An entry out of range is not visited: it does not touch.
-        if let Some(t) = touching.as_deref_mut() {
-            t.fill(false);
-        }
         // Entry e's history is the e-th chunk of HISTORY_LEN values (none if 0).
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
-        let mut geometry = ChunkGeometry::default();
+        let mut geometry = ChunkGeometry::<ROW_CHUNK>::default();
         let packed = self.packed_models();
         let mut entry = 0;
         let mut interacting = 0;
@@ -546,15 +449,13 @@ where
             let owned = sink.in_place(i);
             let (mut fi, mut ti) = sink.get(i);
             for chunk in row.chunks(ROW_CHUNK) {
-                Self::row_geometry::<SELECT>(&mut geometry, domain, view, ff, i, chunk);
-                let selected = geometry.selection();
+                geometry.fill::<false>(domain, view.x, view.radius, ff, chunk.len(), |k| {
+                    (i, chunk[k] as usize)
+                });
                 let mut first = 0;
-                if let (false, Some(models)) = (SELECT, packed) {
-                    // Whole groups of LANES partners at once, the rest below. (An
-                    // unselected chunk's entries are consecutive; packing the scattered
-                    // partners of selected chunks cost more than it saved: settle bench
-                    // deck, 3 % more instructions.)
-                    while first + LANES <= selected.end {
+                if let Some(models) = packed {
+                    // Whole groups of LANES partners at once, the rest below.
+                    while first + LANES <= chunk.len() {
                         let js = per_lane(|l| chunk[first + l] as usize);
                         let e0 = entry + first;
                         let out =
@@ -586,14 +487,10 @@ where
                         first += LANES;
                     }
                 }
-                for s in selected.skip(first) {
+                for (s, &j) in chunk.iter().enumerate().skip(first) {
+                    let j = j as usize;
                     let g = geometry.get(s);
-                    let (k, j) = if SELECT {
-                        (geometry.k[s], geometry.j[s])
-                    } else {
-                        (s, chunk[s] as usize)
-                    };
-                    let e = entry + k;
+                    let e = entry + s;
                     let hist = &mut history[e * hl..(e + 1) * hl];
                     if let Some(t) = touching.as_deref_mut() {
                         // The contact test of `pair` (doc 1.4).
@@ -615,6 +512,70 @@ where
             }
             if owned {
                 sink.set(i, fi, ti);
+            }
+        }
+        interacting
+    }
+
+    /// The entries `entries` of the list (`owners` and `partners` give each entry's pair,
+    /// `state` their histories from the first), in blocks of [`ENTRY_CHUNK`] whatever rows
+    /// they belong to: the candidates in the interaction range are selected first and only
+    /// those evaluated, adding to the sink in entry order (an owner's sums in place, as the
+    /// row loop's registers hold them: the same additions in the same order). For a list
+    /// whose candidates are mostly apart and whose rows are short (a falling bed) this
+    /// spares the per-row branches a row loop mispredicts. Returns the number of entries
+    /// that produced forces.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn entries_selected(
+        &self,
+        view: &View,
+        domain: &Domain,
+        owners: &[u32],
+        partners: &[u32],
+        entries: Range<usize>,
+        state: EntryState,
+        scratch: &mut C::Scratch,
+        step: Step,
+        sink: &mut Sink,
+    ) -> usize {
+        let EntryState {
+            history,
+            mut touching,
+        } = state;
+        // An entry out of range is not visited: it does not touch.
+        if let Some(t) = touching.as_deref_mut() {
+            t.fill(false);
+        }
+        let hl = Self::HISTORY_LEN;
+        let ff = self.range_factor * self.range_factor;
+        let mut geometry = ChunkGeometry::<ENTRY_CHUNK>::default();
+        let owners = &owners[entries.clone()];
+        let partners = &partners[entries];
+        let mut interacting = 0;
+        for (c, (is, js)) in owners
+            .chunks(ENTRY_CHUNK)
+            .zip(partners.chunks(ENTRY_CHUNK))
+            .enumerate()
+        {
+            geometry.fill::<true>(domain, view.x, view.radius, ff, is.len(), |k| {
+                (is[k] as usize, js[k] as usize)
+            });
+            for s in geometry.selection() {
+                let (i, j) = (geometry.i[s], geometry.j[s]);
+                let g = geometry.get(s);
+                let e = c * ENTRY_CHUNK + geometry.k[s];
+                let hist = &mut history[e * hl..(e + 1) * hl];
+                if let Some(t) = touching.as_deref_mut() {
+                    // The contact test of `pair` (doc 1.4).
+                    let radsum = view.radius[i] + view.radius[j];
+                    t[e] = g.rsq < radsum * radsum;
+                }
+                if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+                    interacting += 1;
+                    sink.add(i, acc.fi, acc.ti);
+                    sink.add(j, acc.fj, acc.tj);
+                }
             }
         }
         interacting
@@ -657,7 +618,7 @@ where
         p: &View,
         i: usize,
         js: &[usize; LANES],
-        geometry: &ChunkGeometry,
+        geometry: &ChunkGeometry<ROW_CHUNK>,
         first: usize,
         history: &[f64],
         e0: usize,
@@ -912,54 +873,6 @@ where
         }
     }
 
-    /// The geometries of particle i against the partners `js` (at most [`ROW_CHUNK`]) into
-    /// `out`: the separations of all, then the selection of those within the interaction
-    /// range, `r² < ff · radsum · radsum` with `ff = f²` of the range factor f ≥ 1 (for
-    /// f = 1 the touching test of [`Kernel::pair`], for f > 1 its "near" test, whose bound is
-    /// never below the touching one since rounding is monotonic), chosen without branches,
-    /// then their square roots and divisions in passes of their own; `out` is reused from
-    /// chunk to chunk.
-    #[inline(always)]
-    fn row_geometry<const SELECT: bool>(
-        out: &mut ChunkGeometry,
-        domain: &Domain,
-        view: &View,
-        ff: f64,
-        i: usize,
-        js: &[u32],
-    ) {
-        let ri = view.radius[i];
-        let mut n = 0;
-        for (k, &j) in js.iter().enumerate() {
-            let j = j as usize;
-            let d = pair_delta(domain, &view.x[i], &view.x[j]);
-            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
-            // Written at the next free place whether selected or not (no branch); only
-            // a selected partner advances n past it.
-            if SELECT {
-                out.k[n] = k;
-                out.j[n] = j;
-            }
-            out.dx[n] = d.x;
-            out.dy[n] = d.y;
-            out.dz[n] = d.z;
-            out.rsq[n] = rsq;
-            n += if SELECT {
-                let radsum = ri + view.radius[j];
-                (rsq < ff * radsum * radsum) as usize
-            } else {
-                1
-            };
-        }
-        out.selected = n;
-        for (r, &rsq) in out.r[..n].iter_mut().zip(&out.rsq[..n]) {
-            *r = rsq.sqrt();
-        }
-        for (rinv, &r) in out.rinv[..n].iter_mut().zip(&out.r[..n]) {
-            *rinv = 1.0 / r;
-        }
-    }
-
     /// One particle against a primitive wall whose resolver gave `gap` and Δ = `to_wall`
     /// (doc 1.4): the record gets `δ_w = -gap`, `d = -Δ`, `R* = R_i`, `m* = m_i`, the wall
     /// velocity at the particle and the wall's material type.
@@ -1083,20 +996,25 @@ where
         let ListParts {
             offsets,
             partners,
+            owners,
             history,
             history_len,
             touching,
-        } = pairs.parts_mut();
+        } = pairs.parts_mut(select);
         assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
         let mut later = Vec::new();
         let mut sink = Sink::new(f, torque, &mut later);
         let rows = 0..offsets.len() - 1;
+        let lists = RowLists {
+            offsets,
+            partners,
+            owners,
+        };
         let interacting = self.rows(
             &view,
             domain,
-            offsets,
-            partners,
+            lists,
             rows,
             EntryState { history, touching },
             &mut scratch,

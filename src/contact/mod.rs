@@ -17,6 +17,7 @@
 //! Not modelled: rigid bodies (multisphere), which LIGGGHTS also lets change `m*`.
 
 pub mod cohesion;
+pub mod geometry;
 pub mod kernel;
 pub mod materials;
 pub mod normal;

@@ -31,7 +31,7 @@
 
 use std::ops::Range;
 
-use super::kernel::pair_delta;
+use super::geometry::pair_delta;
 use super::HistorySlot;
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
@@ -134,6 +134,9 @@ pub struct PairList {
     /// The ID of each row's owner (particle index) at the last build.
     row_ids: Vec<i64>,
     history: Vec<f64>,
+    /// Each entry's owner (row), made on first use after each rebuild by a force pass
+    /// that selects ([`PairList::parts_mut`]); a list never selected does not keep it.
+    owners: Option<Vec<u32>>,
     /// The split of the rows among threads for the parallel force loop, made on first
     /// use after each rebuild (see [`ThreadSplit`]).
     split: Option<ThreadSplit>,
@@ -160,6 +163,7 @@ impl PairList {
             partners: Vec::new(),
             row_ids: Vec::new(),
             history: Vec::new(),
+            owners: None,
             split: None,
             buffers: Vec::new(),
             interacting: 0,
@@ -247,11 +251,14 @@ impl PairList {
     }
 
     /// The CSR arrays, the history and the touching record (if kept) for the serial force
-    /// loop; entry k's history is `history[k*len..(k+1)*len]`.
-    pub(crate) fn parts_mut(&mut self) -> ListParts<'_> {
+    /// loop; entry k's history is `history[k*len..(k+1)*len]`. With `owners`, each entry's
+    /// owner too (made on first use after a rebuild).
+    pub(crate) fn parts_mut(&mut self, owners: bool) -> ListParts<'_> {
+        self.make_owners(owners);
         ListParts {
             offsets: &self.offsets,
             partners: &self.partners,
+            owners: self.owners.as_deref().filter(|_| owners),
             history: &mut self.history,
             history_len: self.history_len,
             touching: self.touching.as_deref_mut(),
@@ -308,6 +315,7 @@ impl PairList {
             }
         }
         self.split = None;
+        self.owners = None;
         self.offsets = offsets;
         self.partners = partners;
         self.row_ids.clone_from(&particles.id);
@@ -357,23 +365,35 @@ impl PairList {
 
     /// What the parallel force loop needs for `threads` threads: the row offsets, the
     /// partners, the histories, the history length and the split of the rows.
-    pub(crate) fn parallel_parts(&mut self, threads: usize) -> ParallelParts<'_> {
+    pub(crate) fn parallel_parts(&mut self, threads: usize, owners: bool) -> ParallelParts<'_> {
         let threads = threads.clamp(1, ThreadSplit::MAX_BLOCKS);
         if self.split.as_ref().is_none_or(|s| s.threads() != threads) {
             self.split = Some(ThreadSplit::new(&self.offsets, &self.partners, threads));
         }
-        let split = self.split.as_ref().expect("made above");
         self.buffers.resize_with(threads, BlockBuffers::default);
+        self.make_owners(owners);
         ParallelParts {
             list: ListParts {
                 offsets: &self.offsets,
                 partners: &self.partners,
+                owners: self.owners.as_deref().filter(|_| owners),
                 history: &mut self.history,
                 history_len: self.history_len,
                 touching: self.touching.as_deref_mut(),
             },
-            split,
+            split: self.split.as_ref().expect("made above"),
             buffers: &mut self.buffers,
+        }
+    }
+
+    /// Makes each entry's owner column if `wanted` and not made since the last rebuild.
+    fn make_owners(&mut self, wanted: bool) {
+        if wanted && self.owners.is_none() {
+            let mut of_entry = Vec::with_capacity(self.partners.len());
+            for (i, w) in self.offsets.windows(2).enumerate() {
+                of_entry.resize(w[1], index32(i));
+            }
+            self.owners = Some(of_entry);
         }
     }
 }
@@ -394,6 +414,8 @@ pub(crate) struct ListParts<'a> {
     pub offsets: &'a [usize],
     /// Partner of each entry.
     pub partners: &'a [u32],
+    /// Owner (row) of each entry, if asked for.
+    pub owners: Option<&'a [u32]>,
     /// Histories, `history_len` per entry.
     pub history: &'a mut [f64],
     /// History values per entry.

@@ -505,18 +505,19 @@ fn missing_properties_are_named() {
     assert_eq!(ok.stress_strain_exponent(), 1.5);
 }
 
-/// The pair loop's two ways through a chunk (all partners, with the hertz + tangential
-/// history contacts four at a time, or first the selection of those in range, one at a
-/// time, see `Kernel::selects`) give bitwise the same forces, torques, histories and
-/// touching record: one particle against 20 partners (more than a chunk of 16), every
-/// second one touching, the others apart but listed, all moving so that the shear
-/// histories grow, over three passes.
+/// The pair loop's two ways through the list (row by row over all partners, with the
+/// hertz + tangential history contacts four at a time, or first the selection of those in
+/// range in blocks of 64 entries whatever their rows, one at a time, see `Kernel::selects`)
+/// give bitwise the same forces, torques, histories and touching record: four particles
+/// against 20 partners each (rows longer than a chunk of 16; 80 entries, so a block of the
+/// selecting loop ends inside the last row), every second one touching, the others apart
+/// but listed, all moving so that the shear histories grow, over three passes.
 #[test]
-fn selected_and_full_chunk_loops_agree_bitwise() {
-    assert_chunk_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
+fn selecting_and_row_loops_agree_bitwise() {
+    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
 }
 
-/// As [`selected_and_full_chunk_loops_agree_bitwise`] with two atom types (the touching
+/// As [`selecting_and_row_loops_agree_bitwise`] with two atom types (the touching
 /// partners alternate; every type pair has its own `Y*`, `G*`, `β` and `μ`), every third
 /// partner frozen (`m* = m_i`), and sliding fast enough for the Coulomb limit where the
 /// friction is low: at 0.5 m/s the first step's shear displacement is 5e-6 m, and
@@ -524,25 +525,27 @@ fn selected_and_full_chunk_loops_agree_bitwise() {
 /// `μ` = 0.05 of the pairs of types 1 and 2 (they slide) and below `μ` = 0.9 of type 1
 /// with type 1 (most of those stick).
 #[test]
-fn chunk_loops_agree_with_types_frozen_partners_and_sliding() {
+fn loops_agree_with_types_frozen_partners_and_sliding() {
     let props = properties(&[
         ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
         ("poissonsRatio", per_type(&[0.45, 0.3])),
         ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
         ("coefficientFriction", per_pair(2, &[0.9, 0.05, 0.05, 0.05])),
     ]);
-    assert_chunk_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
+    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
 }
 
-/// The check of the two chunk loops: partner `k` (0..20) has type `1 + (k / 2) % ntypes`, moves
-/// at up to `speed` (m/s) and is frozen if `frozen(k)`.
-fn assert_chunk_loops_agree(
+/// The check of the two loops: partner `k` (0..20) of each centre has type
+/// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2 or 2.5 (by centre)
+/// and is frozen if `frozen(k)`.
+fn assert_pair_loops_agree(
     props: &GlobalProperties,
     ntypes: usize,
     speed: f64,
     frozen: impl Fn(usize) -> bool,
 ) {
     const FROZEN: u32 = 1 << 3;
+    const CENTRES: usize = 4;
     let mut ff = build(
         &model("model hertz tangential history"),
         props,
@@ -553,31 +556,35 @@ fn assert_chunk_loops_agree(
     ff.set_frozen_group(FROZEN);
     let r = 0.001;
     let mut p = Particles::default();
-    let centre = p.push(NewParticle {
-        id: 1,
-        kind: 1,
-        x: Vec3::zeros(),
-        radius: r,
-        density: 2500.0,
-    });
-    for k in 0..20 {
-        let angle = 0.3 * k as f64;
-        let d = if k % 2 == 0 { 1.98 * r } else { 2.1 * r };
-        let i = p.push(NewParticle {
-            id: k as i64 + 2,
-            kind: 1 + (k / 2 % ntypes) as u32,
-            x: Vec3::new(d * angle.cos(), d * angle.sin(), 0.1 * r * (k % 3) as f64),
+    let mut pairs = Vec::new();
+    for c in 0..CENTRES {
+        let origin = Vec3::new(0.01 * c as f64, 0.0, 0.0);
+        let centre = p.push(NewParticle {
+            id: 0,
+            kind: 1,
+            x: origin,
             radius: r,
             density: 2500.0,
         });
-        let s = speed / 0.02;
-        p.v[i] = Vec3::new(0.01 * s * angle.sin(), -0.02 * s, 0.003 * s * k as f64);
-        p.omega[i] = Vec3::new(1.0, 0.5 * k as f64, -2.0);
-        if frozen(k) {
-            p.mask[i] |= FROZEN;
+        for k in 0..20 {
+            let angle = 0.3 * k as f64;
+            let d = if k % 2 == 0 { 1.98 * r } else { 2.1 * r };
+            let i = p.push(NewParticle {
+                id: 0,
+                kind: 1 + (k / 2 % ntypes) as u32,
+                x: origin + Vec3::new(d * angle.cos(), d * angle.sin(), 0.1 * r * (k % 3) as f64),
+                radius: r,
+                density: 2500.0,
+            });
+            let s = speed / 0.02 * (1.0 + 0.5 * c as f64);
+            p.v[i] = Vec3::new(0.01 * s * angle.sin(), -0.02 * s, 0.003 * s * k as f64);
+            p.omega[i] = Vec3::new(1.0, 0.5 * k as f64, -2.0);
+            if frozen(k) {
+                p.mask[i] |= FROZEN;
+            }
+            pairs.push((centre, i));
         }
     }
-    let pairs: Vec<(usize, usize)> = (1..p.len()).map(|j| (centre, j)).collect();
     let run = |interacting: usize| {
         let mut q = p.clone();
         let mut list = ff.new_pair_list();
@@ -596,7 +603,8 @@ fn assert_chunk_loops_agree(
     let full = run(pairs.len());
     assert_eq!(selected, full);
     let touching = selected.2.expect("recorded");
-    assert_eq!(touching, (0..20).map(|k| k % 2 == 0).collect::<Vec<_>>());
+    let pattern = (0..CENTRES * 20).map(|e| e % 20 % 2 == 0);
+    assert_eq!(touching, pattern.collect::<Vec<_>>());
     assert!(
         selected.1.iter().any(|h| h.iter().any(|&v| v != 0.0)),
         "histories grew"

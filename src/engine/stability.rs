@@ -19,7 +19,7 @@
 use super::global_properties::GlobalProperties;
 use super::particles::Particles;
 use super::Simulation;
-use crate::contact::kernel::pair_delta;
+use crate::contact::geometry::pair_delta;
 use crate::contact::ForceField;
 use crate::deck::diagnostic::Diagnostic;
 use crate::deck::numfmt::{format_f, format_g};

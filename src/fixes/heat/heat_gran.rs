@@ -27,7 +27,7 @@ use super::{
     CONTACT_AREA, CONTACT_COUNT, DIRECTIONAL_HEAT_FLUX, HEAT_FLUX, HEAT_SOURCE, TEMP,
     WALL_COEFFICIENT, WALL_TEMP,
 };
-use crate::contact::kernel::pair_delta;
+use crate::contact::geometry::pair_delta;
 use crate::contact::pair_list::PairList;
 use crate::contact::wall::ContactArea;
 use crate::deck::args::Args;

@@ -16,7 +16,7 @@
 //!   solid volume V_s = 4/3 pi r_s^3 is added to its material's total, readable as
 //!   `<fix_id>.total_deleted_solid_<material>` in thermo and as the fix's vector.
 
-use crate::contact::kernel::pair_delta;
+use crate::contact::geometry::pair_delta;
 use crate::contact::PairList;
 use crate::engine::domain::Domain;
 use crate::engine::global_properties::{GlobalProperties, GlobalValue};
