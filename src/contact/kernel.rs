@@ -225,6 +225,45 @@ struct PackedOut {
     u: [[f64; LANES]; 3],
 }
 
+impl PackedOut {
+    /// Lane l, entry e of the list: records whether it touches (if recorded) and, if it
+    /// does, stores its shear displacement when updating histories and gives its forces.
+    #[inline(always)]
+    fn lane(
+        &self,
+        l: usize,
+        e: usize,
+        history: &mut [f64],
+        touching: Option<&mut [bool]>,
+        update: bool,
+    ) -> Option<Forces> {
+        if let Some(t) = touching {
+            t[e] = self.touch[l];
+        }
+        if !self.touch[l] {
+            return None;
+        }
+        if update {
+            let u = [self.u[0][l], self.u[1][l], self.u[2][l]];
+            history[e * 3..e * 3 + 3].copy_from_slice(&u);
+        }
+        let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
+        Some(Forces {
+            fi: lane(&self.fi),
+            ti: lane(&self.ti),
+            fj: lane(&self.fj),
+            tj: lane(&self.tj),
+        })
+    }
+}
+
+/// The pairs of the packed path's lanes: owners `is`, partners `js`, entries `es`.
+struct LanePairs {
+    is: [usize; LANES],
+    js: [usize; LANES],
+    es: [usize; LANES],
+}
+
 /// One combination of sub-models. The history block of a contact is laid out
 /// `[normal | cohesion | tangential | rolling]`.
 #[derive(Clone, Debug)]
@@ -456,33 +495,28 @@ where
                 if let Some(models) = packed {
                     // Whole groups of LANES partners at once, the rest below.
                     while first + LANES <= chunk.len() {
-                        let js = per_lane(|l| chunk[first + l] as usize);
-                        let e0 = entry + first;
-                        let out =
-                            self.packed(models, view, i, &js, &geometry, first, history, e0, step);
-                        let lane =
-                            |v: &[[f64; LANES]; 3], l: usize| Vec3::new(v[0][l], v[1][l], v[2][l]);
-                        for (l, &j) in js.iter().enumerate() {
-                            let e = e0 + l;
-                            if let Some(t) = touching.as_deref_mut() {
-                                t[e] = out.touch[l];
-                            }
-                            if !out.touch[l] {
+                        let lanes = LanePairs {
+                            is: [i; LANES],
+                            js: per_lane(|l| chunk[first + l] as usize),
+                            es: per_lane(|l| entry + first + l),
+                        };
+                        let out = self.packed::<true, ROW_CHUNK>(
+                            models, view, &lanes, &geometry, first, history, step,
+                        );
+                        for l in 0..LANES {
+                            let e = lanes.es[l];
+                            let t = touching.as_deref_mut();
+                            let Some(acc) = out.lane(l, e, history, t, step.update) else {
                                 continue;
-                            }
+                            };
                             interacting += 1;
-                            if step.update {
-                                let u = [out.u[0][l], out.u[1][l], out.u[2][l]];
-                                history[e * 3..e * 3 + 3].copy_from_slice(&u);
-                            }
-                            let (dfi, dti) = (lane(&out.fi, l), lane(&out.ti, l));
                             if owned {
-                                fi += dfi;
-                                ti += dti;
+                                fi += acc.fi;
+                                ti += acc.ti;
                             } else {
-                                sink.later.push((i, dfi, dti));
+                                sink.later.push((i, acc.fi, acc.ti));
                             }
-                            sink.add(j, lane(&out.fj, l), lane(&out.tj, l));
+                            sink.add(lanes.js[l], acc.fj, acc.tj);
                         }
                         first += LANES;
                     }
@@ -550,6 +584,7 @@ where
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::<ENTRY_CHUNK>::default();
+        let packed = self.packed_models();
         let owners = &owners[entries.clone()];
         let partners = &partners[entries];
         let mut interacting = 0;
@@ -561,7 +596,31 @@ where
             geometry.fill::<true>(domain, view.x, view.radius, ff, is.len(), |k| {
                 (is[k] as usize, js[k] as usize)
             });
-            for s in geometry.selection() {
+            let selected = geometry.selection();
+            let mut first = 0;
+            if let Some(models) = packed {
+                // Whole groups of LANES selected pairs at once, the rest below.
+                while first + LANES <= selected.end {
+                    let lanes = LanePairs {
+                        is: per_lane(|l| geometry.i[first + l]),
+                        js: per_lane(|l| geometry.j[first + l]),
+                        es: per_lane(|l| c * ENTRY_CHUNK + geometry.k[first + l]),
+                    };
+                    let out = self.packed::<false, ENTRY_CHUNK>(
+                        models, view, &lanes, &geometry, first, history, step,
+                    );
+                    for l in 0..LANES {
+                        let t = touching.as_deref_mut();
+                        if let Some(acc) = out.lane(l, lanes.es[l], history, t, step.update) {
+                            interacting += 1;
+                            sink.add(lanes.is[l], acc.fi, acc.ti);
+                            sink.add(lanes.js[l], acc.fj, acc.tj);
+                        }
+                    }
+                    first += LANES;
+                }
+            }
+            for s in selected.skip(first) {
                 let (i, j) = (geometry.i[s], geometry.j[s]);
                 let g = geometry.get(s);
                 let e = c * ENTRY_CHUNK + geometry.k[s];
@@ -601,10 +660,10 @@ where
         })
     }
 
-    /// [`LANES`] contacts of particle i at once, the packed path of [`Kernel::pair`] for
-    /// the combination [`Kernel::packed_models`] accepts: the partners `js`, whose
-    /// geometries are the partners `first..` of `geometry` and whose entries (histories)
-    /// are `e0..`. The same formulas as the scalar models' ([`surface::pair_motion`],
+    /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
+    /// [`Kernel::packed_models`] accepts: the pairs `lanes`, whose geometries are the pairs
+    /// `first..` of `geometry`; with `ONE_OWNER`, the lanes share their owner and their
+    /// entries are consecutive (a row's partners). The same formulas as the scalar models' ([`surface::pair_motion`],
     /// [`Hertz::coefficients`], [`damped_spring`], [`shear_spring`]), then the sums of
     /// [`Forces::add_normal`] and [`Forces::add_tangential`] from zero, for four
     /// contacts per instruction: each lane's results are bitwise the scalar path's.
@@ -612,30 +671,44 @@ where
     /// history (as the scalar path leaves a pair apart).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn packed(
+    fn packed<const ONE_OWNER: bool, const W: usize>(
         &self,
         packed: Packed,
         p: &View,
-        i: usize,
-        js: &[usize; LANES],
-        geometry: &ChunkGeometry<ROW_CHUNK>,
+        lanes: &LanePairs,
+        geometry: &ChunkGeometry<W>,
         first: usize,
         history: &[f64],
-        e0: usize,
         step: Step,
     ) -> PackedOut {
-        let at = |column: &[f64]| F4::from_fn(|l| column[js[l]]);
-        let xyz = |column: &[Vec3]| {
+        let LanePairs { is, js, es } = lanes;
+        let at = |column: &[f64], xs: &[usize; LANES]| F4::from_fn(|l| column[xs[l]]);
+        let xyz = |column: &[Vec3], xs: &[usize; LANES]| {
             [
-                F4::from_fn(|l| column[js[l]].x),
-                F4::from_fn(|l| column[js[l]].y),
-                F4::from_fn(|l| column[js[l]].z),
+                F4::from_fn(|l| column[xs[l]].x),
+                F4::from_fn(|l| column[xs[l]].y),
+                F4::from_fn(|l| column[xs[l]].z),
             ]
         };
-        let chunk = |column: &[f64; ROW_CHUNK]| F4::from_fn(|l| column[first + l]);
-        let own = |v: &Vec3| [F4::splat(v.x), F4::splat(v.y), F4::splat(v.z)];
-        let (radi, mi) = (F4::splat(p.radius[i]), F4::splat(p.mass[i]));
-        let (radj, mj) = (at(p.radius), at(p.mass));
+        // One owner: its values in every lane.
+        let own_at = |column: &[f64]| {
+            if ONE_OWNER {
+                F4::splat(column[is[0]])
+            } else {
+                at(column, is)
+            }
+        };
+        let own_xyz = |column: &[Vec3]| {
+            if ONE_OWNER {
+                let v = column[is[0]];
+                [F4::splat(v.x), F4::splat(v.y), F4::splat(v.z)]
+            } else {
+                xyz(column, is)
+            }
+        };
+        let chunk = |column: &[f64; W]| F4::from_fn(|l| column[first + l]);
+        let (radi, mi) = (own_at(p.radius), own_at(p.mass));
+        let (radj, mj) = (at(p.radius, js), at(p.mass, js));
         let d = [
             chunk(&geometry.dx),
             chunk(&geometry.dy),
@@ -653,7 +726,7 @@ where
         let mut meff = mi * mj / (mi + mj);
         if self.frozen_bit != 0 {
             let frozen = |x: usize| p.mask[x] & self.frozen_bit != 0;
-            meff = F4::select(Mask4::from_fn(|_| frozen(i)), mj, meff);
+            meff = F4::select(Mask4::from_fn(|l| frozen(is[l])), mj, meff);
             meff = F4::select(Mask4::from_fn(|l| frozen(js[l])), mi, meff);
         }
         let motion = surface::pair_motion(
@@ -663,21 +736,28 @@ where
             radi,
             radj,
             radsum,
-            own(&p.v[i]),
-            xyz(p.v),
-            own(&p.omega[i]),
-            xyz(p.omega),
+            own_xyz(p.v),
+            xyz(p.v, js),
+            own_xyz(p.omega),
+            xyz(p.omega, js),
         );
         let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
-            let itype = p.kind[i] as usize - 1;
-            let tp = per_lane(|l| itype * self.ntypes + (p.kind[js[l]] as usize - 1));
+            let kind = |x: usize| p.kind[x] as usize - 1;
+            let tp = per_lane(|l| kind(is[l]) * self.ntypes + kind(js[l]));
             packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
         });
         let hertz = packed.hertz;
         let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
         let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
-        let h = <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
-        let u = per_component(|c| F4::from_fn(|l| h[3 * l + c]));
+        let u = if ONE_OWNER {
+            // Consecutive entries: one bounds check.
+            let e0 = es[0];
+            let h =
+                <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
+            per_component(|c| F4::from_fn(|l| h[3 * l + c]))
+        } else {
+            per_component(|c| F4::from_fn(|l| history[es[l] * 3 + c]))
+        };
         let (ft, u) = shear_spring(
             u,
             motion.en,

@@ -505,13 +505,16 @@ fn missing_properties_are_named() {
     assert_eq!(ok.stress_strain_exponent(), 1.5);
 }
 
-/// The pair loop's two ways through the list (row by row over all partners, with the
-/// hertz + tangential history contacts four at a time, or first the selection of those in
-/// range in blocks of 64 entries whatever their rows, one at a time, see `Kernel::selects`)
-/// give bitwise the same forces, torques, histories and touching record: four particles
-/// against 20 partners each (rows longer than a chunk of 16; 80 entries, so a block of the
-/// selecting loop ends inside the last row), every second one touching, the others apart
-/// but listed, all moving so that the shear histories grow, over three passes.
+/// The pair loop's two ways through the list (row by row over all partners, or first the
+/// selection of those in range in blocks of 64 entries whatever their rows, see
+/// `Kernel::selects`), each taking the hertz + tangential history contacts four at a time
+/// where it can, give bitwise the same forces, torques, histories and touching record:
+/// five particles against 18 partners each (90 entries), every second one touching, the
+/// others apart but listed, all moving so that the shear histories grow, over three
+/// passes. The row loop evaluates partners 0-15 of a row packed and partner 16 alone; the
+/// selecting loop packs partner 16 of the first four rows and evaluates the last touching
+/// pair alone, so packed and scalar contacts are compared both ways (and the second block
+/// of 64 entries starts inside a row).
 #[test]
 fn selecting_and_row_loops_agree_bitwise() {
     assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
@@ -535,8 +538,8 @@ fn loops_agree_with_types_frozen_partners_and_sliding() {
     assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
 }
 
-/// The check of the two loops: partner `k` (0..20) of each centre has type
-/// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2 or 2.5 (by centre)
+/// The check of the two loops: partner `k` (0..18) of each centre has type
+/// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre)
 /// and is frozen if `frozen(k)`.
 fn assert_pair_loops_agree(
     props: &GlobalProperties,
@@ -545,7 +548,8 @@ fn assert_pair_loops_agree(
     frozen: impl Fn(usize) -> bool,
 ) {
     const FROZEN: u32 = 1 << 3;
-    const CENTRES: usize = 4;
+    const CENTRES: usize = 5;
+    const PARTNERS: usize = 18;
     let mut ff = build(
         &model("model hertz tangential history"),
         props,
@@ -566,7 +570,7 @@ fn assert_pair_loops_agree(
             radius: r,
             density: 2500.0,
         });
-        for k in 0..20 {
+        for k in 0..PARTNERS {
             let angle = 0.3 * k as f64;
             let d = if k % 2 == 0 { 1.98 * r } else { 2.1 * r };
             let i = p.push(NewParticle {
@@ -603,7 +607,7 @@ fn assert_pair_loops_agree(
     let full = run(pairs.len());
     assert_eq!(selected, full);
     let touching = selected.2.expect("recorded");
-    let pattern = (0..CENTRES * 20).map(|e| e % 20 % 2 == 0);
+    let pattern = (0..CENTRES * PARTNERS).map(|e| (e % PARTNERS).is_multiple_of(2));
     assert_eq!(touching, pattern.collect::<Vec<_>>());
     assert!(
         selected.1.iter().any(|h| h.iter().any(|&v| v != 0.0)),
