@@ -235,6 +235,18 @@ impl PairList {
         &self.partners[self.range_of(i)]
     }
 
+    /// Each entry's owner, if a force pass made the column since the last rebuild (a
+    /// selecting pass does, see [`PairList::parts_mut`]); the entries of the list whatever
+    /// their rows, for readers that would otherwise loop over short rows.
+    pub fn entry_owners(&self) -> Option<&[u32]> {
+        self.owners.as_deref()
+    }
+
+    /// The partners of every entry, in list order (row after row).
+    pub fn partners(&self) -> &[u32] {
+        &self.partners
+    }
+
     /// The partner index of entry `k`.
     pub fn partner(&self, k: usize) -> usize {
         self.partners[k] as usize

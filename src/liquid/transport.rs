@@ -43,27 +43,26 @@ impl LiquidTransport {
     /// particles whose content went from >= 0 to below zero in this update (more liquid
     /// left them than they carried), for the caller to report.
     pub fn advance(&self, p: &mut Particles, dt: f64) -> Vec<usize> {
-        let rate: Vec<f64> = match (
-            p.properties.get(LIQUID_FLUX),
-            p.properties.get(LIQUID_SOURCE),
-        ) {
-            (Some(q), Some(s)) => q.values.iter().zip(&s.values).map(|(q, s)| q + s).collect(),
-            _ => return Vec::new(),
-        };
-        let Some(content) = p.properties.get_mut(LIQUID_CONTENT) else {
+        let columns = [LIQUID_FLUX, LIQUID_SOURCE, LIQUID_CONTENT];
+        if columns.iter().any(|name| p.properties.get(name).is_none()) {
             return Vec::new();
-        };
+        }
+        let mut content = p.properties.take(LIQUID_CONTENT);
+        let flux = &p.properties.get(LIQUID_FLUX).expect("checked").values;
+        let source = &p.properties.get(LIQUID_SOURCE).expect("checked").values;
         let mut negative = Vec::new();
-        for (i, (c, r)) in content.values.iter_mut().zip(rate).enumerate() {
-            if p.mask[i] & self.group_bit == 0 {
-                continue;
-            }
+        let rates = flux.iter().zip(source).zip(&p.mask).enumerate();
+        for (c, (i, ((&q, &s), &mask))) in content.iter_mut().zip(rates) {
+            // Without a branch on the group, so that the loop streams.
             let before = *c;
-            *c += r * dt;
-            if *c < 0.0 && before >= 0.0 {
+            let after = before + (q + s) * dt;
+            let member = mask & self.group_bit != 0;
+            *c = if member { after } else { before };
+            if member && after < 0.0 && before >= 0.0 {
                 negative.push(i);
             }
         }
+        p.properties.put(LIQUID_CONTENT, content);
         negative
     }
 

@@ -5,7 +5,7 @@
 //! docs/dev/liggghts-behaviour.md section 15 for where LIGGGHTS 3.8 departs from the manual).
 
 use super::liquid_bridge::{
-    bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,
+    bridge_exists, bridge_state, film_volume, within_rupture_gap, BridgeParameters, BridgeScratch,
 };
 use super::CohesionModel;
 use crate::contact::materials::Materials;
@@ -131,7 +131,12 @@ impl CohesionModel for Easo {
         let bridge = vi + vj;
         let p = &self.params;
         let angle = p.contact_angle(c);
-        let state = bridge_state(true, gap, rupture_gap(angle, bridge), p.max_gap(c));
+        let state = bridge_state(
+            true,
+            gap,
+            within_rupture_gap(gap, angle, bridge),
+            p.max_gap(c),
+        );
         p.across_gap(
             state,
             c,

@@ -150,7 +150,13 @@ impl BridgeParameters {
     #[inline(always)]
     pub fn viscous_gap(&self, c: &Contact, gap: f64) -> (f64, f64) {
         let ratio = self.min_separation_ratio.max(gap / c.reff);
-        self.viscous(c, c.vn, ratio, (1.0 / ratio).ln())
+        // At the bound (most gaps of a bed), `ln(1/s*)` is the precomputed one: same bits.
+        let ln_inverse = if ratio == self.min_separation_ratio {
+            self.ln_inverse_min_ratio
+        } else {
+            (1.0 / ratio).ln()
+        };
+        self.viscous(c, c.vn, ratio, ln_inverse)
     }
 
     /// Applies a touching bridge's normal force `f_n` (capillary + viscous, N, negative =
@@ -286,14 +292,14 @@ pub enum BridgeState {
 }
 
 /// The rule of both models for a pair with a gap `s` (m): an existing bridge breaks when
-/// `s > max_gap`; a bridge is (or becomes) active when `s < s_rupture` and `s < max_gap`;
-/// otherwise an existing bridge breaks. `s_rupture = (1 + θ/2) V_b^(1/3)` (Lian et al. 1993)
-/// with `V_b` the bridge volume (m³).
+/// `s > max_gap`; a bridge is (or becomes) active when `s < s_rupture` (`within_rupture`,
+/// [`within_rupture_gap`]) and `s < max_gap`; otherwise an existing bridge breaks.
+/// `s_rupture = (1 + θ/2) V_b^(1/3)` (Lian et al. 1993) with `V_b` the bridge volume (m³).
 #[inline(always)]
-pub fn bridge_state(exists: bool, gap: f64, rupture_gap: f64, max_gap: f64) -> BridgeState {
+pub fn bridge_state(exists: bool, gap: f64, within_rupture: bool, max_gap: f64) -> BridgeState {
     if gap > max_gap && exists {
         BridgeState::Breaks
-    } else if gap < rupture_gap && gap < max_gap {
+    } else if within_rupture && gap < max_gap {
         BridgeState::Active
     } else if exists {
         BridgeState::Breaks
@@ -307,6 +313,33 @@ pub fn bridge_state(exists: bool, gap: f64, rupture_gap: f64, max_gap: f64) -> B
 #[inline(always)]
 pub fn rupture_gap(contact_angle: f64, bridge_volume: f64) -> f64 {
     (1.0 + 0.5 * contact_angle) * bridge_volume.cbrt() * 0.1
+}
+
+/// Relative margin of [`within_rupture_gap`]'s test on cubes, far above the rounding
+/// errors of both sides (a few units of 2^-53 each) and far below any physical tolerance.
+const CUBE_MARGIN: f64 = 1e-12;
+
+/// Whether `gap < rupture_gap(contact_angle, bridge_volume)` (m), as that comparison
+/// decides it, but without the cube root where the answer is certain: the rupture gap is
+/// `a cbrt(V)` with `a = (1 + 0.5 θ) 0.1`, and since cubing is monotonic, `gap³` below
+/// `a³ V` by more than [`CUBE_MARGIN`] (relative) means the gap is below it, above it by
+/// more means above, whatever the last bits of either side. Only in between (a bridge within
+/// 1e-12 of rupturing), for tiny or non-finite values, is the rupture gap computed.
+#[inline(always)]
+pub fn within_rupture_gap(gap: f64, contact_angle: f64, bridge_volume: f64) -> bool {
+    let a = (1.0 + 0.5 * contact_angle) * 0.1;
+    let cube = gap * gap * gap;
+    let bound = a * a * a * bridge_volume;
+    let margin = CUBE_MARGIN * bound.abs();
+    if bound.abs() > 1e-200 && cube.abs() > 1e-200 || cube == 0.0 {
+        if cube < bound - margin {
+            return true;
+        }
+        if cube > bound + margin {
+            return false;
+        }
+    }
+    gap < rupture_gap(contact_angle, bridge_volume)
 }
 
 /// The liquid data of one force pass: the contents the bridges see (washino's
@@ -363,5 +396,72 @@ impl BridgeScratch {
         let split = 1.0 / (1.0 + ratio * ratio * ratio);
         self.flux[c.i] += invdt * (split * bridge - given_i) / film_volume(c.radi, 1.0);
         self.flux[c.j] += invdt * ((1.0 - split) * bridge - given_j) / film_volume(c.radj, 1.0);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The gap `k` units in the last place above (k > 0) or below the rupture gap.
+    fn ulps_from(x: f64, k: i64) -> f64 {
+        f64::from_bits((x.to_bits() as i64 + k) as u64)
+    }
+
+    #[test]
+    fn the_rupture_test_decides_as_the_cube_root_at_the_boundary() {
+        // Bridges of the bench decks and far beyond (m³ × 1000), angles 0..π.
+        for &volume in &[1e-14, 3.3e-10, 2.1e-9, 1e-6, 0.7] {
+            for &angle in &[0.0, 0.125, 0.5, 1.3, std::f64::consts::PI] {
+                let rupture = rupture_gap(angle, volume);
+                for k in -40..=40 {
+                    let gap = ulps_from(rupture, k);
+                    assert_eq!(
+                        within_rupture_gap(gap, angle, volume),
+                        gap < rupture,
+                        "V {volume}, θ {angle}, gap {gap} ({k} ulps from {rupture})"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_rupture_test_handles_zero_negative_and_non_finite_values() {
+        for (gap, volume) in [
+            (0.0, 0.0),
+            (0.0, 1e-12),
+            (-1e-19, 1e-12),
+            (1e-5, 0.0),
+            (1e-5, -1e-9),
+            (-1e-3, -1e-9),
+            (1e-5, f64::NAN),
+            (f64::NAN, 1e-9),
+            (1e-5, f64::INFINITY),
+            (1e-300, 1e-300),
+        ] {
+            assert_eq!(
+                within_rupture_gap(gap, 0.5, volume),
+                gap < rupture_gap(0.5, volume),
+                "gap {gap}, V {volume}"
+            );
+        }
+    }
+
+    proptest! {
+        /// Exactness: the same answer as `gap < rupture_gap` for any gap and bridge a bed
+        /// can have, near the boundary (relative offsets down to 1e-16) and far from it.
+        #[test]
+        fn the_rupture_test_agrees_with_the_cube_root(
+            volume in 1e-16f64..1e-3,
+            angle in 0.0f64..std::f64::consts::PI,
+            offset in -1e-3f64..1e-3,
+            scale in -13i32..0,
+        ) {
+            let rupture = rupture_gap(angle, volume);
+            let gap = rupture * (1.0 + offset * 10f64.powi(scale));
+            prop_assert_eq!(within_rupture_gap(gap, angle, volume), gap < rupture);
+        }
     }
 }

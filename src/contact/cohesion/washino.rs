@@ -7,7 +7,8 @@
 //! (`lbVolumeFraction` instead of 0.05), `tangential_reduce`.
 
 use super::liquid_bridge::{
-    bridge_exists, bridge_state, film_volume, rupture_gap, BridgeParameters, BridgeScratch,
+    bridge_exists, bridge_state, film_volume, rupture_gap, within_rupture_gap, BridgeParameters,
+    BridgeScratch,
 };
 use super::CohesionModel;
 use crate::contact::materials::Materials;
@@ -188,7 +189,12 @@ impl CohesionModel for Washino {
         let p = &self.params;
         let angle = p.contact_angle(c);
         let exists = bridge_exists(history[0]);
-        let state = bridge_state(exists, gap, rupture_gap(angle, bridge), p.max_gap(c));
+        let state = bridge_state(
+            exists,
+            gap,
+            within_rupture_gap(gap, angle, bridge),
+            p.max_gap(c),
+        );
         let f = self.volume_fraction;
         p.across_gap(
             state,

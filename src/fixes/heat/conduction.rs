@@ -26,7 +26,15 @@ pub const WALL_MIN_CONDUCTIVITY: f64 = 1e-12;
 /// `4 k_i k_j / (k_i + k_j) * sqrt(A)` (W/K), evaluated left to right as LIGGGHTS does.
 #[inline(always)]
 pub fn transfer_coefficient(ki: f64, kj: f64, area: f64) -> f64 {
-    4.0 * ki * kj / (ki + kj) * area.sqrt()
+    conductivity_factor(ki, kj) * area.sqrt()
+}
+
+/// The material part `4 k_i k_j / (k_i + k_j)` (W/(m K)) of [`transfer_coefficient`],
+/// which depends on the two types only: computed once per type pair, it gives the same
+/// bits as the whole expression evaluated left to right.
+#[inline(always)]
+pub fn conductivity_factor(ki: f64, kj: f64) -> f64 {
+    4.0 * ki * kj / (ki + kj)
 }
 
 /// Contact area (m²) of two spheres of radii `ri`, `rj` (m) at centre distance `r` (m):

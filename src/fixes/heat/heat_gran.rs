@@ -53,8 +53,11 @@ pub struct HeatGran {
     area: ContactArea,
     area_correction: bool,
     store_contact_data: bool,
-    /// `thermalConductivity` per type (W/(m K)), read at each run's set-up.
-    conductivity: Vec<f64>,
+    /// Per type pair (row-major), the material part of the transfer coefficient,
+    /// [`conduction::conductivity_factor`] of the two `thermalConductivity` values
+    /// (W/(m K)), or 0 if either is below [`PAIR_MIN_CONDUCTIVITY`]; made at each run's
+    /// set-up.
+    conductivity_factor: Vec<f64>,
     /// `thermalCapacity` per type (J/(kg K)), read at each run's set-up.
     capacity: Vec<f64>,
     /// `area_correction yes`: overlap factors per type pair (row-major).
@@ -168,7 +171,7 @@ fn new(
         area,
         area_correction,
         store_contact_data,
-        conductivity: Vec::new(),
+        conductivity_factor: Vec::new(),
         capacity: Vec::new(),
         overlap_ratio: Vec::new(),
         ntypes: 0,
@@ -211,18 +214,19 @@ impl HeatGran {
         if rsq >= radsum * radsum {
             return None;
         }
-        let (ti, tj) = (p.kind[i] as usize - 1, p.kind[j] as usize - 1);
+        let tp = (p.kind[i] as usize - 1) * self.ntypes + (p.kind[j] as usize - 1);
         let mut r = rsq.sqrt();
         if self.area_correction {
-            let overlap = (radsum - r) * self.overlap_ratio[ti * self.ntypes + tj];
+            let overlap = (radsum - r) * self.overlap_ratio[tp];
             r = radsum - overlap;
         }
         let area = conduction::pair_area(self.area, ri, rj, r);
-        let (ki, kj) = (self.conductivity[ti], self.conductivity[tj]);
-        let hc = if ki < PAIR_MIN_CONDUCTIVITY || kj < PAIR_MIN_CONDUCTIVITY {
+        // A factor of 0 (a poor conductor) gives h_c = 0 whatever the area.
+        let factor = self.conductivity_factor[tp];
+        let hc = if factor == 0.0 {
             0.0
         } else {
-            conduction::transfer_coefficient(ki, kj, area)
+            factor * area.sqrt()
         };
         Some(((temp[j] - temp[i]) * hc, area))
     }
@@ -230,25 +234,38 @@ impl HeatGran {
     /// The touching pairs of the list in which one particle is in the group, in list order,
     /// into `self.touching`, as the step's pair force pass recorded them (the same test as
     /// [`Self::pair_flow`]). Branch-free: in a bed where most listed pairs are apart, a
-    /// branch per pair would mostly be mispredicted.
+    /// branch per pair would mostly be mispredicted. Flat over the entries when the list
+    /// has its owner column (a falling bed's rows are a few entries long), else row by row.
     fn find_touching(&mut self, pairs: &PairList, p: &Particles) {
         let touches = pairs
             .touching()
             .expect("recorded, since this fix reads touching pairs");
-        self.touching.resize(pairs.len(), (0, 0));
+        let bit = self.group_bit;
+        let in_group = |i: usize| p.mask[i] & bit != 0;
+        let found = &mut self.touching;
+        found.resize(pairs.len(), (0, 0));
         let mut n = 0;
-        for i in 0..pairs.owners() {
-            let in_i = p.mask[i] & self.group_bit != 0;
-            let entries = pairs.range_of(i);
-            for (&j, &touch) in pairs.partners_of(i).iter().zip(&touches[entries]) {
-                // Short-circuit: in a row whose owner is in the group (every row for
-                // group all) the partner's mask is not read.
-                let in_group = in_i || p.mask[j as usize] & self.group_bit != 0;
-                self.touching[n] = (i as u32, j);
-                n += (in_group & touch) as usize;
+        let mut record = |i: u32, in_i: bool, j: u32, touch: bool| {
+            // Short-circuit: when the owner is in the group (every pair for group all)
+            // the partner's mask is not read.
+            let take = touch & (in_i || in_group(j as usize));
+            found[n] = (i, j);
+            n += take as usize;
+        };
+        if let Some(owners) = pairs.entry_owners() {
+            for ((&i, &j), &touch) in owners.iter().zip(pairs.partners()).zip(touches) {
+                record(i, in_group(i as usize), j, touch);
+            }
+        } else {
+            for i in 0..pairs.owners() {
+                let in_i = in_group(i);
+                let row = pairs.partners_of(i).iter().zip(&touches[pairs.range_of(i)]);
+                for (&j, &touch) in row {
+                    record(i as u32, in_i, j, touch);
+                }
             }
         }
-        self.touching.truncate(n);
+        found.truncate(n);
     }
 
     /// The conduction pass over the pair list (step 2 of the module documentation).
@@ -338,7 +355,16 @@ impl Fix for HeatGran {
                 t + 1
             ));
         }
-        self.conductivity = k[..n].to_vec();
+        self.conductivity_factor = (0..n * n)
+            .map(|tp| {
+                let (ki, kj) = (k[tp / n], k[tp % n]);
+                if ki < PAIR_MIN_CONDUCTIVITY || kj < PAIR_MIN_CONDUCTIVITY {
+                    0.0
+                } else {
+                    conduction::conductivity_factor(ki, kj)
+                }
+            })
+            .collect();
         self.capacity = props
             .per_type("thermalCapacity", n, &needed_by)
             .map_err(|e| e.to_string())?[..n]
@@ -386,20 +412,35 @@ impl Fix for HeatGran {
         let mut temp = p.properties.take(TEMP);
         let flux = values(p, HEAT_FLUX);
         let source = values(p, HEAT_SOURCE);
-        let mut trouble = None;
-        for i in 0..p.len() {
-            if p.mask[i] & self.group_bit == 0 {
-                continue;
-            }
-            let cp = self.capacity[p.kind[i] as usize - 1];
-            if cp.abs() > MIN_CAPACITY {
-                temp[i] += (flux[i] + source[i]) * ctx.dt / (p.mass[i] * cp);
-                if !temp[i].is_finite() && trouble.is_none() {
-                    trouble = Some(i);
-                }
-            }
+        let dt = ctx.dt;
+        let bit = self.group_bit;
+        // Branch-free, so that the divisions of successive particles overlap; a particle
+        // outside the group or without capacity keeps its temperature.
+        let columns = p
+            .mask
+            .iter()
+            .zip(&p.kind)
+            .zip(&p.mass)
+            .zip(flux)
+            .zip(source);
+        for (t, ((((&mask, &kind), &m), &f), &s)) in temp.iter_mut().zip(columns) {
+            let cp = self.capacity[kind as usize - 1];
+            let heated = *t + (f + s) * dt / (m * cp);
+            *t = if mask & bit != 0 && cp.abs() > MIN_CAPACITY {
+                heated
+            } else {
+                *t
+            };
         }
-        if let Some(i) = trouble {
+        // Reported: the first updated temperature that is not finite (a particle outside
+        // the group may hold any value the deck set).
+        let trouble = temp.iter().any(|t| !t.is_finite()).then(|| {
+            (0..p.len()).find(|&i| {
+                let cp = self.capacity[p.kind[i] as usize - 1];
+                p.mask[i] & bit != 0 && cp.abs() > MIN_CAPACITY && !temp[i].is_finite()
+            })
+        });
+        if let Some(i) = trouble.flatten() {
             ctx.warnings.push(Diagnostic::error(format!(
                 "fix {} ({}): particle {} has a non-finite temperature {} at step {} \
                  (heatFlux {}, heatSource {})",
@@ -412,7 +453,7 @@ impl Fix for HeatGran {
     /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
     /// has read the capacities.
     fn contact_heat_flow(&self, p: &Particles, i: usize, j: usize, delta: &Vec3) -> Option<f64> {
-        if self.conductivity.is_empty() {
+        if self.conductivity_factor.is_empty() {
             return None;
         }
         let temp = &p.properties.get(TEMP)?.values;
