@@ -413,7 +413,8 @@ impl Fix for HeatGran {
         let flux = values(p, HEAT_FLUX);
         let source = values(p, HEAT_SOURCE);
         let dt = ctx.dt;
-        let bit = self.group_bit;
+        // Whether a particle's temperature is updated: in the group, with a capacity.
+        let heats = |mask: u32, cp: f64| mask & self.group_bit != 0 && cp.abs() > MIN_CAPACITY;
         // Branch-free, so that the divisions of successive particles overlap; a particle
         // outside the group or without capacity keeps its temperature.
         let columns = p
@@ -426,18 +427,13 @@ impl Fix for HeatGran {
         for (t, ((((&mask, &kind), &m), &f), &s)) in temp.iter_mut().zip(columns) {
             let cp = self.capacity[kind as usize - 1];
             let heated = *t + (f + s) * dt / (m * cp);
-            *t = if mask & bit != 0 && cp.abs() > MIN_CAPACITY {
-                heated
-            } else {
-                *t
-            };
+            *t = if heats(mask, cp) { heated } else { *t };
         }
         // Reported: the first updated temperature that is not finite (a particle outside
         // the group may hold any value the deck set).
         let trouble = temp.iter().any(|t| !t.is_finite()).then(|| {
             (0..p.len()).find(|&i| {
-                let cp = self.capacity[p.kind[i] as usize - 1];
-                p.mask[i] & bit != 0 && cp.abs() > MIN_CAPACITY && !temp[i].is_finite()
+                heats(p.mask[i], self.capacity[p.kind[i] as usize - 1]) && !temp[i].is_finite()
             })
         });
         if let Some(i) = trouble.flatten() {
