@@ -81,6 +81,10 @@ pub(super) struct ChunkGeometry<const W: usize> {
     /// particles `i[s]` and `j[s]` (written only when selecting; otherwise every candidate
     /// is selected, s = k).
     pub(super) selected: usize,
+    /// The number of candidates within range that are not evaluated (see
+    /// [`ChunkGeometry::fill`]); reset candidate s is candidate `reset_k[s]` of the block.
+    pub(super) resets: usize,
+    pub(super) reset_k: [usize; W],
     pub(super) k: [usize; W],
     pub(super) i: [usize; W],
     pub(super) j: [usize; W],
@@ -97,6 +101,8 @@ impl<const W: usize> Default for ChunkGeometry<W> {
         let zero = [0.0; W];
         ChunkGeometry {
             selected: 0,
+            resets: 0,
+            reset_k: [0; W],
             k: [0; W],
             i: [0; W],
             j: [0; W],
@@ -118,6 +124,12 @@ impl<const W: usize> ChunkGeometry<W> {
         0..self.selected.min(W)
     }
 
+    /// The candidates `reset_k[..resets]` within range but not selected, bounded by `W`.
+    #[inline(always)]
+    pub(super) fn reset_candidates(&self) -> &[usize] {
+        &self.reset_k[..self.resets.min(W)]
+    }
+
     /// The geometry of selected pair s.
     #[inline(always)]
     pub(super) fn get(&self, s: usize) -> Geometry {
@@ -136,7 +148,14 @@ impl<const W: usize> ChunkGeometry<W> {
     /// the "near" test, whose bound is never below the touching one since rounding is
     /// monotonic), chosen without branches, then their square roots and divisions in
     /// passes of their own.
+    ///
+    /// With `across_gap = Some(a)` (f > 1 and a cohesion model whose bridges act across the
+    /// gap), a near candidate k that does not touch (`r² ≥ radsum · radsum`) is selected
+    /// only if `a(k)` (its bridge exists); the others of the near ones are listed in
+    /// [`ChunkGeometry::reset_candidates`], whose only action is to reset their history
+    /// (the pair loop's `close_without_cohesion`), and cost no square root.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn fill<const SELECT: bool>(
         &mut self,
         domain: &Domain,
@@ -145,8 +164,10 @@ impl<const W: usize> ChunkGeometry<W> {
         ff: f64,
         count: usize,
         pair: impl Fn(usize) -> (usize, usize),
+        across_gap: Option<impl Fn(usize) -> bool>,
     ) {
         let mut n = 0;
+        let mut m = 0;
         for k in 0..count.min(W) {
             let (i, j) = pair(k);
             let d = pair_delta(domain, &x[i], &x[j]);
@@ -164,11 +185,23 @@ impl<const W: usize> ChunkGeometry<W> {
             self.rsq[n] = rsq;
             n += if SELECT {
                 let radsum = radius[i] + radius[j];
-                (rsq < ff * radsum * radsum) as usize
+                let near = rsq < ff * radsum * radsum;
+                match &across_gap {
+                    None => near as usize,
+                    Some(bridged) => {
+                        // `&`, not `&&`: both sides are evaluated, no branch.
+                        let touching = rsq < radsum * radsum;
+                        let evaluated = touching | (near & bridged(k));
+                        self.reset_k[m] = k;
+                        m += (near & !evaluated) as usize;
+                        evaluated as usize
+                    }
+                }
             } else {
                 1
             };
         }
+        self.resets = m;
         self.selected = n;
         let n = n.min(W);
         for (r, &rsq) in self.r[..n].iter_mut().zip(&self.rsq[..n]) {

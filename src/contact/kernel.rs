@@ -488,9 +488,15 @@ where
             let owned = sink.in_place(i);
             let (mut fi, mut ti) = sink.get(i);
             for chunk in row.chunks(ROW_CHUNK) {
-                geometry.fill::<false>(domain, view.x, view.radius, ff, chunk.len(), |k| {
-                    (i, chunk[k] as usize)
-                });
+                geometry.fill::<false>(
+                    domain,
+                    view.x,
+                    view.radius,
+                    ff,
+                    chunk.len(),
+                    |k| (i, chunk[k] as usize),
+                    None::<fn(usize) -> bool>,
+                );
                 let mut first = 0;
                 if let Some(models) = packed {
                     // Whole groups of LANES partners at once, the rest below.
@@ -593,9 +599,26 @@ where
             .zip(partners.chunks(ENTRY_CHUNK))
             .enumerate()
         {
-            geometry.fill::<true>(domain, view.x, view.radius, ff, is.len(), |k| {
-                (is[k] as usize, js[k] as usize)
-            });
+            // A near pair that neither touches nor has a bridge only resets its history.
+            let base = c * ENTRY_CHUNK;
+            let bridged = |k: usize| {
+                let at = (base + k) * hl + N::HISTORY.len();
+                self.cohesion
+                    .acts_across_gap(&history[at..at + C::HISTORY.len()])
+            };
+            geometry.fill::<true>(
+                domain,
+                view.x,
+                view.radius,
+                ff,
+                is.len(),
+                |k| (is[k] as usize, js[k] as usize),
+                (!C::OFF && self.range_factor > 1.0).then_some(bridged),
+            );
+            for &k in geometry.reset_candidates() {
+                let e = base + k;
+                self.close_without_cohesion(&mut history[e * hl..(e + 1) * hl]);
+            }
             let selected = geometry.selection();
             let mut first = 0;
             if let Some(models) = packed {
@@ -604,7 +627,7 @@ where
                     let lanes = LanePairs {
                         is: per_lane(|l| geometry.i[first + l]),
                         js: per_lane(|l| geometry.j[first + l]),
-                        es: per_lane(|l| c * ENTRY_CHUNK + geometry.k[first + l]),
+                        es: per_lane(|l| base + geometry.k[first + l]),
                     };
                     let out = self.packed::<false, ENTRY_CHUNK>(
                         models, view, &lanes, &geometry, first, history, step,
@@ -623,7 +646,7 @@ where
             for s in selected.skip(first) {
                 let (i, j) = (geometry.i[s], geometry.j[s]);
                 let g = geometry.get(s);
-                let e = c * ENTRY_CHUNK + geometry.k[s];
+                let e = base + geometry.k[s];
                 let hist = &mut history[e * hl..(e + 1) * hl];
                 if let Some(t) = touching.as_deref_mut() {
                     // The contact test of `pair` (doc 1.4).

@@ -41,13 +41,21 @@ impl Easo {
 #[inline(always)]
 pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
     let (ri, rj) = (c.radi, c.radj);
-    let rs2 = c.radsum * c.radsum;
     let vi = film_volume(ri, s.content[c.i]);
     let vj = film_volume(rj, s.content[c.j]);
-    (
-        0.5 * vi * (1.0 - (1.0 - rj * rj / rs2).sqrt()),
-        0.5 * vj * (1.0 - (1.0 - ri * ri / rs2).sqrt()),
-    )
+    let (cone_i, cone_j) = if ri == rj {
+        // R²/(2R)² rounds to exactly 1/4 (2R and 4·fl(R²) are exact for any radius whose
+        // square is a normal number): the same bits without the divisions and roots.
+        let cone = 1.0 - (1.0 - 0.25_f64).sqrt();
+        (cone, cone)
+    } else {
+        let rs2 = c.radsum * c.radsum;
+        (
+            1.0 - (1.0 - rj * rj / rs2).sqrt(),
+            1.0 - (1.0 - ri * ri / rs2).sqrt(),
+        )
+    };
+    (0.5 * vi * cone_i, 0.5 * vj * cone_j)
 }
 
 /// The Soulie et al. capillary force (N, negative = attractive) across the gap `s` (m),
@@ -73,7 +81,13 @@ pub fn capillary_force(
         None => b,
         Some(s) => -1.1 * scaled.powf(-0.53) * s / r2 + b,
     };
-    -std::f64::consts::PI * p.surface_tension * (c.radi * c.radj).sqrt() * (exponent.exp() + cc)
+    // sqrt(fl(R²)) = R exactly in binary floating point (R² normal).
+    let geometric_mean = if c.radi == c.radj {
+        c.radi
+    } else {
+        (c.radi * c.radj).sqrt()
+    };
+    -std::f64::consts::PI * p.surface_tension * geometric_mean * (exponent.exp() + cc)
 }
 
 impl CohesionModel for Easo {
@@ -97,6 +111,7 @@ impl CohesionModel for Easo {
     }
 
     /// Contact forms (or keeps) the bridge and applies the force at `s = 0`.
+    #[inline(always)]
     fn touching(
         &self,
         c: &mut Contact,
@@ -119,6 +134,7 @@ impl CohesionModel for Easo {
     /// A bridge formed on contact acts across the gap until it ruptures; then its liquid
     /// is redistributed ([`BridgeScratch::rupture`]). No bridge forms without contact
     /// (the pair loop only calls this for a pair with a bridge, see `acts_across_gap`).
+    #[inline(always)]
     fn close(
         &self,
         c: &Contact,
@@ -151,5 +167,28 @@ impl CohesionModel for Easo {
 
     fn end(&self, scratch: BridgeScratch, particles: &mut Particles) {
         scratch.end(particles);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The equal-radius forms of `bridge_volumes` and `capillary_force` are those of
+        /// the general formulas bit for bit, for radii from 1e-150 m to 1e150 m.
+        #[test]
+        fn equal_radii_give_the_general_formulas_bits(
+            mantissa in 1.0f64..2.0,
+            exponent in -498i32..498,
+        ) {
+            let r = mantissa * 2f64.powi(exponent);
+            let radsum = r + r;
+            let rs2 = radsum * radsum;
+            let general = 1.0 - (1.0 - r * r / rs2).sqrt();
+            let shortcut = 1.0 - (1.0 - 0.25_f64).sqrt();
+            prop_assert_eq!(general.to_bits(), shortcut.to_bits());
+            prop_assert_eq!((r * r).sqrt().to_bits(), r.to_bits());
+        }
     }
 }

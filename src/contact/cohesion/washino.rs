@@ -155,6 +155,7 @@ impl CohesionModel for Washino {
         BridgeScratch::begin(particles)
     }
 
+    #[inline(always)]
     fn touching(
         &self,
         c: &mut Contact,
@@ -176,6 +177,7 @@ impl CohesionModel for Washino {
 
     /// A bridge forms, acts or breaks by [`bridge_state`]; at rupture each particle gets
     /// back its share of the bridge volume ([`BridgeScratch::rupture`]).
+    #[inline(always)]
     fn close(
         &self,
         c: &Contact,
