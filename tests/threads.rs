@@ -4,7 +4,8 @@
 //! threshold of 2048 pairs; 8788 are also above the per-particle loops' threshold of 8192
 //! particles (nve/sphere, gravity, the neighbour-list check; `engine::parallel`). A sparse
 //! jittered bed, whose listed pairs mostly do not touch, takes the pair loop's selecting
-//! path (`Kernel::selects`) instead.
+//! path (`Kernel::selects`) instead; the same bed with easo liquid bridges and two liquid
+//! contents also compares the liquid moved where bridges break.
 
 mod common;
 
@@ -115,4 +116,63 @@ fn one_and_two_threads_agree_with_the_per_particle_loops_parallel() {
 #[test]
 fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
     check(0.0252, SPARSE, "1728");
+}
+
+/// The sparse bed with easo liquid bridges, the lower half of the particles carrying twice
+/// the liquid of the upper half (a bridge between unequal films moves liquid when it
+/// breaks), dumping every particle's state and liquid at 17 digits; returns the dump.
+fn wet_dump(threads: &str) -> String {
+    let fill = 0.0252;
+    let wet = deck(fill, SPARSE)
+        .replace(
+            "pair_style      gran model hertz tangential history",
+            "fix lq1 all property/global minSeparationDistanceRatio scalar 1.01
+fix lq2 all property/global maxSeparationDistanceRatio scalar 1.1
+fix lq3 all property/global surfaceLiquidContentInitial scalar 0.5
+fix lq4 all property/global surfaceTension scalar 0.072
+fix lq5 all property/global fluidViscosity scalar 0.001
+fix lq6 all property/global contactAngle peratomtype 0.5
+pair_style      gran model hertz tangential history cohesion easo/capillary/viscous",
+        )
+        .replace(
+            "fix             integr all nve/sphere",
+            &format!(
+                "region half block INF INF INF INF INF {} units box
+set region half property/atom surfaceLiquidContent 1.0
+fix             integr all nve/sphere
+dump d all custom 200 dump.wet id x y z vx vy vz omegax omegay omegaz f_surfaceLiquidContent[0]
+dump_modify d sort id format \"%d{}\"",
+                fill / 2.0,
+                " %.17g".repeat(10)
+            ),
+        );
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("in.deck"), wet).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
+        .args(["-in", "in.deck", "-log", "none"])
+        .env("RAYON_NUM_THREADS", threads)
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::read_to_string(dir.path().join("dump.wet")).unwrap()
+}
+
+#[test]
+fn one_and_two_threads_agree_on_a_wet_bed_whose_bridges_move_liquid() {
+    let one = wet_dump("1");
+    assert_eq!(one, wet_dump("2"));
+    // Bridges broke between unequal films: some content is neither of the initial two.
+    let last = one.rsplit("ITEM: ATOMS").next().unwrap();
+    let moved = last
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().last()?.parse::<f64>().ok())
+        .filter(|&c| c != 0.5 && c != 1.0)
+        .count();
+    assert!(moved > 0, "no bridge moved liquid:\n{last}");
 }

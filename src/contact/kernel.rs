@@ -354,6 +354,8 @@ where
         };
         let mut state = EntryState { history, touching };
         assert_eq!(history_len, Self::HISTORY_LEN);
+        // Each block works in a fork of the pass's scratch, joined back in block order.
+        let mut pass = self.cohesion.begin(p);
         let (view, f, torque) = View::split(p);
         let (first, others) = buffers.split_first_mut().expect("one buffer per block");
         for b in others.iter_mut() {
@@ -375,13 +377,13 @@ where
             let entries = offsets[rows.end] - offsets[rows.start];
             let (mine, rest) = state.split_at(entries, history_len);
             state = rest;
-            blocks.push((rows, mine, sink.homed(split, t)));
+            let scratch = self.cohesion.fork(&pass);
+            blocks.push((rows, mine, sink.homed(split, t), scratch));
         }
-        let interacting = blocks
+        let done: Vec<(usize, C::Scratch)> = blocks
             .into_par_iter()
-            .map(|(rows, state, mut sink)| {
-                let mut scratch = C::Scratch::default();
-                self.rows(
+            .map(|(rows, state, mut sink, mut scratch)| {
+                let n = self.rows(
                     &view,
                     domain,
                     lists,
@@ -391,9 +393,15 @@ where
                     step,
                     select,
                     &mut sink,
-                )
+                );
+                (n, scratch)
             })
-            .sum();
+            .collect();
+        let mut interacting = 0;
+        for (n, block) in done {
+            interacting += n;
+            self.cohesion.join(&mut pass, block);
+        }
         let (_, f, torque) = View::split(p);
         for (t, b) in others.iter().enumerate() {
             for x in 0..f.len() {
@@ -410,6 +418,7 @@ where
             }
         }
         pairs.set_interacting(interacting);
+        self.cohesion.end(pass, p);
     }
 
     /// The contacts of the rows `rows` (their entries' `state`, in entry order): those in

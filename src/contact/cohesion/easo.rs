@@ -94,7 +94,6 @@ impl CohesionModel for Easo {
     const NAME: &'static str = "easo/capillary/viscous";
     const HISTORY: &'static [HistorySlot] = &[HistorySlot::Symmetric];
     type Scratch = BridgeScratch;
-    const PER_PASS_STATE: bool = true;
 
     fn range_factor(&self) -> f64 {
         self.params.range_factor()
@@ -102,6 +101,15 @@ impl CohesionModel for Easo {
 
     fn begin(&self, particles: &Particles) -> BridgeScratch {
         BridgeScratch::begin(particles)
+    }
+
+    /// The hooks only read the contents and record ruptures: blocks may run in parallel.
+    fn fork(&self, pass: &BridgeScratch) -> BridgeScratch {
+        pass.fork()
+    }
+
+    fn join(&self, pass: &mut BridgeScratch, block: BridgeScratch) {
+        pass.join(block);
     }
 
     /// Only a bridge formed on contact acts across the gap.

@@ -348,8 +348,10 @@ pub fn within_rupture_gap(gap: f64, contact_angle: f64, bridge_volume: f64) -> b
 pub struct BridgeScratch {
     /// `surfaceLiquidContent` per particle (%, see the module doc).
     pub content: Vec<f64>,
-    /// Liquid flux per particle added this pass (%/s).
-    pub flux: Vec<f64>,
+    /// The liquid-flux increments of the bridges that broke, `(particle, %/s)`, in the
+    /// order of the pair loop (a few per step: recording them is cheaper than a flux per
+    /// particle, and a parallel pass's blocks, joined in order, give the serial order).
+    pub ruptures: Vec<(usize, f64)>,
     /// Whether `content` was changed and must be written back.
     pub content_changed: bool,
 }
@@ -364,16 +366,38 @@ impl BridgeScratch {
             .map_or_else(|| vec![0.0; n], |c| c.values.clone());
         BridgeScratch {
             content,
-            flux: vec![0.0; n],
+            ruptures: Vec::new(),
             content_changed: false,
         }
     }
 
-    /// Adds the pass's fluxes to `liquidFlux` and writes back changed contents.
+    /// The scratch of one block of a parallel pass: the pass's contents (which the easo
+    /// hooks only read), no ruptures yet.
+    pub fn fork(&self) -> Self {
+        BridgeScratch {
+            content: self.content.clone(),
+            ruptures: Vec::new(),
+            content_changed: false,
+        }
+    }
+
+    /// Appends the ruptures of the next block of a parallel pass.
+    pub fn join(&mut self, block: BridgeScratch) {
+        self.ruptures.extend(block.ruptures);
+    }
+
+    /// Adds the pass's fluxes to `liquidFlux` (each particle's increments summed from zero
+    /// in pair-loop order, then added) and writes back changed contents.
     pub fn end(self, particles: &mut Particles) {
         if let Some(column) = particles.properties.get_mut(LIQUID_FLUX) {
-            for (f, add) in column.values.iter_mut().zip(&self.flux) {
-                *f += add;
+            if !self.ruptures.is_empty() {
+                let mut flux = vec![0.0; column.values.len()];
+                for &(i, df) in &self.ruptures {
+                    flux[i] += df;
+                }
+                for (f, add) in column.values.iter_mut().zip(&flux) {
+                    *f += add;
+                }
             }
         }
         if self.content_changed {
@@ -394,8 +418,10 @@ impl BridgeScratch {
         let invdt = 1.0 / c.dt;
         let ratio = c.radj / c.radi;
         let split = 1.0 / (1.0 + ratio * ratio * ratio);
-        self.flux[c.i] += invdt * (split * bridge - given_i) / film_volume(c.radi, 1.0);
-        self.flux[c.j] += invdt * ((1.0 - split) * bridge - given_j) / film_volume(c.radj, 1.0);
+        let df_i = invdt * (split * bridge - given_i) / film_volume(c.radi, 1.0);
+        let df_j = invdt * ((1.0 - split) * bridge - given_j) / film_volume(c.radj, 1.0);
+        self.ruptures.push((c.i, df_i));
+        self.ruptures.push((c.j, df_j));
     }
 }
 

@@ -46,9 +46,11 @@ pub trait CohesionModel: Send + Sync + 'static {
     /// Per-pass working data (per-particle snapshots, flux accumulators).
     type Scratch: Default + Send;
 
-    /// Whether `touching`/`close` record state in the scratch that `end` applies (per-pass
-    /// data such as liquid fluxes). Such models run the serial pair loop; models without it
-    /// may have their contacts evaluated in parallel, each with a fresh scratch.
+    /// Whether `touching`/`close` change scratch data that later contacts of the same pass
+    /// read (washino's content limit): such models run the serial pair loop. The others
+    /// may have their contacts evaluated in parallel blocks of entries, each block with the
+    /// scratch [`Self::fork`] makes from the pass's, merged back in block order by
+    /// [`Self::join`].
     const PER_PASS_STATE: bool = false;
 
     /// The interaction range as a multiple of the contact distance `R_i + R_j` (>= 1);
@@ -63,6 +65,18 @@ pub trait CohesionModel: Send + Sync + 'static {
     fn begin(&self, _particles: &Particles) -> Self::Scratch {
         Self::Scratch::default()
     }
+
+    /// The scratch of one block of a parallel pass, from the pass's (see
+    /// [`Self::PER_PASS_STATE`]).
+    #[inline(always)]
+    fn fork(&self, _pass: &Self::Scratch) -> Self::Scratch {
+        Self::Scratch::default()
+    }
+
+    /// Merges the scratch of a block of a parallel pass into the pass's; called for the
+    /// blocks in order.
+    #[inline(always)]
+    fn join(&self, _pass: &mut Self::Scratch, _block: Self::Scratch) {}
 
     /// Adds the cohesive force of a touching contact to `acc` (and, if the model's
     /// `tangential_reduce` is on, to `c.fn_`).
