@@ -62,9 +62,11 @@ run             200
     )
 }
 
-fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
+/// Runs `text` as `in.deck` with `threads` rayon threads in a fresh directory; returns the
+/// directory (for the files the deck wrote) and what the run printed.
+fn run(text: &str, threads: &str) -> (tempfile::TempDir, String) {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.deck"), deck(fill, lattice)).unwrap();
+    std::fs::write(dir.path().join("in.deck"), text).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
         .args(["-in", "in.deck", "-log", "none"])
         .env("RAYON_NUM_THREADS", threads)
@@ -76,7 +78,11 @@ fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = String::from_utf8(out.stdout).unwrap();
+    (dir, String::from_utf8(out.stdout).unwrap())
+}
+
+fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
+    let (_dir, text) = run(&deck(fill, lattice), threads);
     let lines: Vec<String> = text
         .lines()
         .skip_while(|l| !l.trim_start().starts_with("Step"))
@@ -146,19 +152,7 @@ dump_modify d sort id format \"%d{}\"",
                 " %.17g".repeat(10)
             ),
         );
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.deck"), wet).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
-        .args(["-in", "in.deck", "-log", "none"])
-        .env("RAYON_NUM_THREADS", threads)
-        .current_dir(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (dir, _) = run(&wet, threads);
     std::fs::read_to_string(dir.path().join("dump.wet")).unwrap()
 }
 
