@@ -126,8 +126,9 @@ fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
 
 /// The sparse bed with easo liquid bridges, the lower half of the particles carrying twice
 /// the liquid of the upper half (a bridge between unequal films moves liquid when it
-/// breaks), dumping every particle's state and liquid at 17 digits; returns the dump.
-fn wet_dump(threads: &str) -> String {
+/// breaks), dumping every particle's state and liquid at 17 digits; returns the dump and
+/// the number of listed pairs at the end of the run.
+fn wet_dump(threads: &str) -> (String, usize) {
     let fill = 0.0252;
     let wet = deck(fill, SPARSE)
         .replace(
@@ -152,14 +153,25 @@ dump_modify d sort id format \"%d{}\"",
                 " %.17g".repeat(10)
             ),
         );
-    let (dir, _) = run(&wet, threads);
-    std::fs::read_to_string(dir.path().join("dump.wet")).unwrap()
+    let (dir, printed) = run(&wet, threads);
+    let pairs = printed
+        .lines()
+        .find_map(|l| l.strip_prefix("Total # of neighbors = "))
+        .and_then(|n| n.trim().parse().ok())
+        .expect("the run's neighbour count");
+    let dump = std::fs::read_to_string(dir.path().join("dump.wet")).unwrap();
+    (dump, pairs)
 }
 
 #[test]
 fn one_and_two_threads_agree_on_a_wet_bed_whose_bridges_move_liquid() {
-    let one = wet_dump("1");
-    assert_eq!(one, wet_dump("2"));
+    let (one, pairs) = wet_dump("1");
+    assert_eq!(one, wet_dump("2").0);
+    // Enough pairs for the pair loop's parallel blocks (its threshold is 2048 pairs).
+    assert!(
+        pairs >= 2048,
+        "only {pairs} listed pairs: the pair loop ran serially"
+    );
     // Bridges broke between unequal films: some content is neither of the initial two.
     let last = one.rsplit("ITEM: ATOMS").next().unwrap();
     let moved = last
