@@ -13,7 +13,7 @@ use std::ops::Range;
 #[inline(always)]
 pub fn pair_delta(domain: &Domain, xi: &Vec3, xj: &Vec3) -> Vec3 {
     let mut d = Vec3::new(xi.x - xj.x, xi.y - xj.y, xi.z - xj.z);
-    if !(domain.periodic(0) || domain.periodic(1) || domain.periodic(2)) {
+    if !domain.any_periodic() {
         return d;
     }
     let wrapped = domain.minimum_image(d);
@@ -77,17 +77,14 @@ pub(super) const ENTRY_CHUNK: usize = 64;
 /// heat_liquid bench decks: most candidates of a falling bed are apart).
 #[derive(Clone, Copy)]
 pub(super) struct ChunkGeometry<const W: usize> {
-    /// The number of selected pairs; selected pair s is candidate `k[s]` of the block, of
-    /// particles `i[s]` and `j[s]` (written only when selecting; otherwise every candidate
-    /// is selected, s = k).
+    /// The number of selected pairs; selected pair s is candidate `k[s]` of the block
+    /// (written only when selecting; otherwise every candidate is selected, s = k).
     pub(super) selected: usize,
     /// The number of candidates within range that are not evaluated (see
     /// [`ChunkGeometry::fill`]); reset candidate s is candidate `reset_k[s]` of the block.
     pub(super) resets: usize,
     pub(super) reset_k: [usize; W],
     pub(super) k: [usize; W],
-    pub(super) i: [usize; W],
-    pub(super) j: [usize; W],
     pub(super) dx: [f64; W],
     pub(super) dy: [f64; W],
     pub(super) dz: [f64; W],
@@ -104,8 +101,6 @@ impl<const W: usize> Default for ChunkGeometry<W> {
             resets: 0,
             reset_k: [0; W],
             k: [0; W],
-            i: [0; W],
-            j: [0; W],
             dx: zero,
             dy: zero,
             dz: zero,
@@ -166,23 +161,52 @@ impl<const W: usize> ChunkGeometry<W> {
         pair: impl Fn(usize) -> (usize, usize),
         across_gap: Option<impl Fn(usize) -> bool>,
     ) {
+        // The loop twice, so that a box without periodic dimensions has no minimum-image
+        // test per candidate (`pair_delta` gives the plain difference there).
+        if domain.any_periodic() {
+            self.fill_in::<SELECT, true>(domain, x, radius, ff, count, pair, across_gap);
+        } else {
+            self.fill_in::<SELECT, false>(domain, x, radius, ff, count, pair, across_gap);
+        }
+    }
+
+    /// [`ChunkGeometry::fill`] for a box with (`PERIODIC`) or without periodic dimensions.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn fill_in<const SELECT: bool, const PERIODIC: bool>(
+        &mut self,
+        domain: &Domain,
+        x: &[Vec3],
+        radius: &[f64],
+        ff: f64,
+        count: usize,
+        pair: impl Fn(usize) -> (usize, usize),
+        across_gap: Option<impl Fn(usize) -> bool>,
+    ) {
+        const { assert!(W.is_power_of_two()) };
+        // Equal lengths: the bounds check of x[j] covers radius[j].
+        let radius = &radius[..x.len()];
         let mut n = 0;
         let mut m = 0;
         for k in 0..count.min(W) {
             let (i, j) = pair(k);
-            let d = pair_delta(domain, &x[i], &x[j]);
+            let d = if PERIODIC {
+                pair_delta(domain, &x[i], &x[j])
+            } else {
+                x[i] - x[j]
+            };
             let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
             // Written at the next free place whether selected or not (no branch); only
-            // a selected candidate advances n past it.
+            // a selected candidate advances n past it. n <= k < W, so `n & (W - 1)` is n
+            // (the mask spares the bounds checks).
+            let at = n & (W - 1);
             if SELECT {
-                self.k[n] = k;
-                self.i[n] = i;
-                self.j[n] = j;
+                self.k[at] = k;
             }
-            self.dx[n] = d.x;
-            self.dy[n] = d.y;
-            self.dz[n] = d.z;
-            self.rsq[n] = rsq;
+            self.dx[at] = d.x;
+            self.dy[at] = d.y;
+            self.dz[at] = d.z;
+            self.rsq[at] = rsq;
             n += if SELECT {
                 let radsum = radius[i] + radius[j];
                 let near = rsq < ff * radsum * radsum;
@@ -192,7 +216,7 @@ impl<const W: usize> ChunkGeometry<W> {
                         // `&`, not `&&`: both sides are evaluated, no branch.
                         let touching = rsq < radsum * radsum;
                         let evaluated = touching | (near & bridged(k));
-                        self.reset_k[m] = k;
+                        self.reset_k[m & (W - 1)] = k;
                         m += (near & !evaluated) as usize;
                         evaluated as usize
                     }

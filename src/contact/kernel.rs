@@ -296,6 +296,9 @@ where
     const HISTORY_LEN: usize =
         N::HISTORY.len() + C::HISTORY.len() + T::HISTORY.len() + R::HISTORY.len();
 
+    /// Where the cohesion model's values start in a contact's history block.
+    const COHESION_AT: usize = N::HISTORY.len();
+
     /// Composes the models for a simulation with `ntypes` atom types.
     pub fn new(
         spec: ModelSpec,
@@ -611,7 +614,7 @@ where
             // A near pair that neither touches nor has a bridge only resets its history.
             let base = c * ENTRY_CHUNK;
             let bridged = |k: usize| {
-                let at = (base + k) * hl + N::HISTORY.len();
+                let at = (base + k) * Self::HISTORY_LEN + Self::COHESION_AT;
                 self.cohesion
                     .acts_across_gap(&history[at..at + C::HISTORY.len()])
             };
@@ -634,8 +637,8 @@ where
                 // Whole groups of LANES selected pairs at once, the rest below.
                 while first + LANES <= selected.end {
                     let lanes = LanePairs {
-                        is: per_lane(|l| geometry.i[first + l]),
-                        js: per_lane(|l| geometry.j[first + l]),
+                        is: per_lane(|l| is[geometry.k[first + l]] as usize),
+                        js: per_lane(|l| js[geometry.k[first + l]] as usize),
                         es: per_lane(|l| base + geometry.k[first + l]),
                     };
                     let out = self.packed::<false, ENTRY_CHUNK>(
@@ -653,9 +656,10 @@ where
                 }
             }
             for s in selected.skip(first) {
-                let (i, j) = (geometry.i[s], geometry.j[s]);
+                let k = geometry.k[s];
+                let (i, j) = (is[k] as usize, js[k] as usize);
                 let g = geometry.get(s);
-                let e = base + geometry.k[s];
+                let e = base + k;
                 let hist = &mut history[e * hl..(e + 1) * hl];
                 if let Some(t) = touching.as_deref_mut() {
                     // The contact test of `pair` (doc 1.4).

@@ -94,6 +94,11 @@ impl Domain {
         self.boundary[d][0] == Boundary::Periodic
     }
 
+    /// Whether any dimension is periodic.
+    pub fn any_periodic(&self) -> bool {
+        self.periodic(0) || self.periodic(1) || self.periodic(2)
+    }
+
     /// Box lengths.
     pub fn lengths(&self) -> Vec3 {
         self.hi - self.lo

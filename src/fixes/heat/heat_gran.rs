@@ -187,6 +187,30 @@ fn liggghts_default_value(t0: f64) -> f64 {
     format!("{fixed:.6e}").parse().unwrap_or(fixed)
 }
 
+/// The particle columns the conduction pass reads, each cut to the particle count, so that
+/// the bounds check of a particle index covers all of them.
+struct Columns<'a> {
+    x: &'a [Vec3],
+    radius: &'a [f64],
+    kind: &'a [u32],
+    mask: &'a [u32],
+    temp: &'a [f64],
+}
+
+impl<'a> Columns<'a> {
+    /// The columns of `p` (which has the fix's temperature column).
+    fn new(p: &'a Particles) -> Self {
+        let n = p.len();
+        Columns {
+            x: &p.x[..n],
+            radius: &p.radius[..n],
+            kind: &p.kind[..n],
+            mask: &p.mask[..n],
+            temp: &values(p, TEMP)[..n],
+        }
+    }
+}
+
 fn values<'p>(p: &'p Particles, name: &str) -> &'p [f64] {
     &p.properties.get(name).expect("created by the fix").values
 }
@@ -197,24 +221,25 @@ impl HeatGran {
     /// (`r² < (R_i+R_j)²`) and one of them is in the group (step 2 of the module
     /// documentation).
     #[inline(always)]
-    fn pair_flow(
-        &self,
-        p: &Particles,
-        temp: &[f64],
-        i: usize,
-        j: usize,
-        del: &Vec3,
-    ) -> Option<(f64, f64)> {
-        if p.mask[i] & self.group_bit == 0 && p.mask[j] & self.group_bit == 0 {
+    fn pair_flow(&self, c: &Columns, i: usize, j: usize, del: &Vec3) -> Option<(f64, f64)> {
+        if c.mask[i] & self.group_bit == 0 && c.mask[j] & self.group_bit == 0 {
             return None;
         }
         let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
-        let (ri, rj) = (p.radius[i], p.radius[j]);
-        let radsum = ri + rj;
+        let radsum = c.radius[i] + c.radius[j];
         if rsq >= radsum * radsum {
             return None;
         }
-        let tp = (p.kind[i] as usize - 1) * self.ntypes + (p.kind[j] as usize - 1);
+        Some(self.touching_flow(c, i, j, rsq))
+    }
+
+    /// [`Self::pair_flow`] of a pair known to touch with one partner in the group, at
+    /// `rsq = |x_i - x_j|²` (m²).
+    #[inline(always)]
+    fn touching_flow(&self, c: &Columns, i: usize, j: usize, rsq: f64) -> (f64, f64) {
+        let (ri, rj) = (c.radius[i], c.radius[j]);
+        let radsum = ri + rj;
+        let tp = (c.kind[i] as usize - 1) * self.ntypes + (c.kind[j] as usize - 1);
         let mut r = rsq.sqrt();
         if self.area_correction {
             let overlap = (radsum - r) * self.overlap_ratio[tp];
@@ -228,7 +253,7 @@ impl HeatGran {
         } else {
             factor * area.sqrt()
         };
-        Some(((temp[j] - temp[i]) * hc, area))
+        ((c.temp[j] - c.temp[i]) * hc, area)
     }
 
     /// The touching pairs of the list in which one particle is in the group, in list order,
@@ -285,19 +310,25 @@ impl HeatGran {
             count.fill(0.0);
         }
         self.find_touching(pairs, p);
-        let temp = values(p, TEMP);
+        let c = Columns::new(p);
+        // Cut to the particle count, as the columns of `c`: one bounds check per index.
+        let n = p.len();
+        let into = &mut flux[..n];
+        let (per_particle, _) = directional.as_chunks_mut::<3>();
+        let directed = &mut per_particle[..n];
         for &(i, j) in &self.touching {
             let (i, j) = (i as usize, j as usize);
-            let del = pair_delta(ctx.domain, &p.x[i], &p.x[j]);
-            let Some((q, area)) = self.pair_flow(p, temp, i, j, &del) else {
-                continue;
-            };
-            flux[i] += q;
-            flux[j] -= q;
-            for (d, c) in [del.x, del.y, del.z].into_iter().enumerate() {
-                let half = 0.5 * (q * c);
-                directional[3 * i + d] += half;
-                directional[3 * j + d] += half;
+            let del = pair_delta(ctx.domain, &c.x[i], &c.x[j]);
+            // Listed as touching by this step's pair pass: the test of `pair_flow` holds.
+            let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
+            debug_assert!(rsq < (c.radius[i] + c.radius[j]).powi(2));
+            let (q, area) = self.touching_flow(&c, i, j, rsq);
+            into[i] += q;
+            into[j] -= q;
+            for (d, x) in [del.x, del.y, del.z].into_iter().enumerate() {
+                let half = 0.5 * (q * x);
+                directed[i][d] += half;
+                directed[j][d] += half;
             }
             if let Some((areas, counts)) = contact.as_mut() {
                 areas[i] += area;
@@ -452,8 +483,9 @@ impl Fix for HeatGran {
         if self.conductivity_factor.is_empty() {
             return None;
         }
-        let temp = &p.properties.get(TEMP)?.values;
-        Some(self.pair_flow(p, temp, i, j, delta).map_or(0.0, |(q, _)| q))
+        p.properties.get(TEMP)?;
+        let c = Columns::new(p);
+        Some(self.pair_flow(&c, i, j, delta).map_or(0.0, |(q, _)| q))
     }
 
     fn scalar(&self, particles: &Particles) -> Option<f64> {
