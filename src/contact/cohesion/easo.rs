@@ -13,6 +13,8 @@ use crate::contact::record::{Contact, Forces};
 use crate::contact::spec::ModelOptions;
 use crate::contact::HistorySlot;
 use crate::engine::particles::Particles;
+use crate::liquid::LIQUID_CONTENT;
+use std::sync::Arc;
 
 /// The model's name in messages.
 const MODEL: &str = "cohesion easo/capillary/viscous";
@@ -34,15 +36,48 @@ impl Easo {
     }
 }
 
+/// The per-particle data of one easo force pass, read-only for its hooks (blocks of a
+/// parallel pass share them), and the pass's ruptures.
+#[derive(Debug, Default)]
+pub struct EasoPass {
+    /// Each particle's scaled film volume `film_volume(R, c)` (m³ × 1000): the same
+    /// product for every contact of the particle, so computed once per pass.
+    film: Arc<[f64]>,
+    /// Each particle's `1 / R` (1/m), for the capillary force's `1 / R_2`.
+    inv_radius: Arc<[f64]>,
+    /// The ruptures of the pass (its contents are not used: easo reads `film`).
+    bridges: BridgeScratch,
+}
+
+impl EasoPass {
+    /// The films and inverse radii of `particles`, from their `surfaceLiquidContent`
+    /// (zero if no liquid model created it).
+    fn begin(particles: &Particles) -> Self {
+        let content = particles.properties.get(LIQUID_CONTENT).map(|c| &c.values);
+        let film = match content {
+            Some(c) => (particles.radius.iter().zip(c))
+                .map(|(&r, &c)| film_volume(r, c))
+                .collect(),
+            None => (particles.radius.iter())
+                .map(|&r| film_volume(r, 0.0))
+                .collect(),
+        };
+        EasoPass {
+            film,
+            inv_radius: particles.radius.iter().map(|&r| 1.0 / r).collect(),
+            bridges: BridgeScratch::default(),
+        }
+    }
+}
+
 /// The Easo bridge volume (LIGGGHTS 3.8; the manual's `0.05 (V_i + V_j)` is not what it
 /// computes): each particle gives the part of its film `V_f` inside the cone towards the
 /// other, `V_i,b = ½ V_f,i (1 - sqrt(1 - R_j²/(R_i+R_j)²))` and the same for j. Returns
 /// `(V_i,b, V_j,b)` (m³ × 1000, see [`super::liquid_bridge`]).
 #[inline(always)]
-pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
+pub fn bridge_volumes(c: &Contact, s: &EasoPass) -> (f64, f64) {
     let (ri, rj) = (c.radi, c.radj);
-    let vi = film_volume(ri, s.content[c.i]);
-    let vj = film_volume(rj, s.content[c.j]);
+    let (vi, vj) = (s.film[c.i], s.film[c.j]);
     let (cone_i, cone_j) = if ri == rj {
         // R²/(2R)² rounds to exactly 1/4 (2R and 4·fl(R²) are exact for any radius whose
         // square is a normal number): the same bits without the divisions and roots.
@@ -58,6 +93,19 @@ pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
     (0.5 * vi * cone_i, 0.5 * vj * cone_j)
 }
 
+impl EasoPass {
+    /// `(R_2, 1 / R_2)` of a contact, `R_2` the larger radius (m), as the capillary force
+    /// takes them.
+    #[inline(always)]
+    pub fn larger_radius(&self, c: &Contact) -> (f64, f64) {
+        if c.radi >= c.radj {
+            (c.radi, self.inv_radius[c.i])
+        } else {
+            (c.radj, self.inv_radius[c.j])
+        }
+    }
+}
+
 /// The Soulie et al. capillary force (N, negative = attractive) across the gap `s` (m),
 /// manual: `F = -π γ sqrt(R_i R_j) (exp(A s/R_2 + B) + C)` with `R_2` the larger radius,
 /// `V* = V_b/R_2³`, `A = -1.1 V*^-0.53`, `B = (-0.148 ln V* - 0.96) θ² - 0.0082 ln V* +
@@ -67,12 +115,11 @@ pub fn bridge_volumes(c: &Contact, s: &BridgeScratch) -> (f64, f64) {
 pub fn capillary_force(
     p: &BridgeParameters,
     c: &Contact,
+    (r2, r2inv): (f64, f64),
     bridge: f64,
     angle: f64,
     gap: Option<f64>,
 ) -> f64 {
-    let r2 = if c.radi >= c.radj { c.radi } else { c.radj };
-    let r2inv = 1.0 / r2;
     let scaled = bridge * r2inv * 0.001 * r2inv * r2inv;
     let ln = scaled.ln();
     let b = (-0.148 * ln - 0.96) * angle * angle - 0.0082 * ln + 0.48;
@@ -93,23 +140,28 @@ pub fn capillary_force(
 impl CohesionModel for Easo {
     const NAME: &'static str = "easo/capillary/viscous";
     const HISTORY: &'static [HistorySlot] = &[HistorySlot::Symmetric];
-    type Scratch = BridgeScratch;
+    type Scratch = EasoPass;
 
     fn range_factor(&self) -> f64 {
         self.params.range_factor()
     }
 
-    fn begin(&self, particles: &Particles) -> BridgeScratch {
-        BridgeScratch::begin(particles)
+    fn begin(&self, particles: &Particles) -> EasoPass {
+        EasoPass::begin(particles)
     }
 
-    /// The hooks only read the contents and record ruptures: blocks may run in parallel.
-    fn fork(&self, pass: &BridgeScratch) -> BridgeScratch {
-        pass.fork()
+    /// The hooks only read the films and record ruptures: blocks may run in parallel,
+    /// sharing the pass's films.
+    fn fork(&self, pass: &EasoPass) -> EasoPass {
+        EasoPass {
+            film: Arc::clone(&pass.film),
+            inv_radius: Arc::clone(&pass.inv_radius),
+            bridges: BridgeScratch::default(),
+        }
     }
 
-    fn join(&self, pass: &mut BridgeScratch, block: BridgeScratch) {
-        pass.join(block);
+    fn join(&self, pass: &mut EasoPass, block: EasoPass) {
+        pass.bridges.join(block.bridges);
     }
 
     /// Only a bridge formed on contact acts across the gap.
@@ -120,21 +172,16 @@ impl CohesionModel for Easo {
 
     /// Contact forms (or keeps) the bridge and applies the force at `s = 0`.
     #[inline(always)]
-    fn touching(
-        &self,
-        c: &mut Contact,
-        history: &mut [f64],
-        s: &mut BridgeScratch,
-        acc: &mut Forces,
-    ) {
+    fn touching(&self, c: &mut Contact, history: &mut [f64], s: &mut EasoPass, acc: &mut Forces) {
         let (vi, vj) = bridge_volumes(c, s);
         let bridge = vi + vj;
         let p = &self.params;
+        let larger = s.larger_radius(c);
         p.touching(
             c,
             history,
             bridge,
-            |c| capillary_force(p, c, bridge, p.contact_angle(c), None),
+            |c| capillary_force(p, c, larger, bridge, p.contact_angle(c), None),
             acc,
         );
     }
@@ -143,18 +190,13 @@ impl CohesionModel for Easo {
     /// is redistributed ([`BridgeScratch::rupture`]). No bridge forms without contact
     /// (the pair loop only calls this for a pair with a bridge, see `acts_across_gap`).
     #[inline(always)]
-    fn close(
-        &self,
-        c: &Contact,
-        history: &mut [f64],
-        s: &mut BridgeScratch,
-        acc: &mut Forces,
-    ) -> bool {
+    fn close(&self, c: &Contact, history: &mut [f64], s: &mut EasoPass, acc: &mut Forces) -> bool {
         let gap = c.r - (c.radi + c.radj);
         let (vi, vj) = bridge_volumes(c, s);
         let bridge = vi + vj;
         let p = &self.params;
         let angle = p.contact_angle(c);
+        let larger = s.larger_radius(c);
         let state = bridge_state(
             true,
             gap,
@@ -165,16 +207,16 @@ impl CohesionModel for Easo {
             state,
             c,
             history,
-            s,
+            &mut s.bridges,
             bridge,
             (vi, vj),
-            || capillary_force(p, c, bridge, angle, Some(gap)),
+            || capillary_force(p, c, larger, bridge, angle, Some(gap)),
             acc,
         )
     }
 
-    fn end(&self, scratch: BridgeScratch, particles: &mut Particles) {
-        scratch.end(particles);
+    fn end(&self, scratch: EasoPass, particles: &mut Particles) {
+        scratch.bridges.end(particles);
     }
 }
 

@@ -371,16 +371,6 @@ impl BridgeScratch {
         }
     }
 
-    /// The scratch of one block of a parallel pass: the pass's contents (which the easo
-    /// hooks only read), no ruptures yet.
-    pub fn fork(&self) -> Self {
-        BridgeScratch {
-            content: self.content.clone(),
-            ruptures: Vec::new(),
-            content_changed: false,
-        }
-    }
-
     /// Appends the ruptures of the next block of a parallel pass.
     pub fn join(&mut self, block: BridgeScratch) {
         self.ruptures.extend(block.ruptures);
