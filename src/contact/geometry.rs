@@ -161,36 +161,17 @@ impl<const W: usize> ChunkGeometry<W> {
         pair: impl Fn(usize) -> (usize, usize),
         across_gap: Option<impl Fn(usize) -> bool>,
     ) {
-        // The loop twice, so that a box without periodic dimensions has no minimum-image
-        // test per candidate (`pair_delta` gives the plain difference there).
-        if domain.any_periodic() {
-            self.fill_in::<SELECT, true>(domain, x, radius, ff, count, pair, across_gap);
-        } else {
-            self.fill_in::<SELECT, false>(domain, x, radius, ff, count, pair, across_gap);
-        }
-    }
-
-    /// [`ChunkGeometry::fill`] for a box with (`PERIODIC`) or without periodic dimensions.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn fill_in<const SELECT: bool, const PERIODIC: bool>(
-        &mut self,
-        domain: &Domain,
-        x: &[Vec3],
-        radius: &[f64],
-        ff: f64,
-        count: usize,
-        pair: impl Fn(usize) -> (usize, usize),
-        across_gap: Option<impl Fn(usize) -> bool>,
-    ) {
         const { assert!(W.is_power_of_two()) };
         // Equal lengths: the bounds check of x[j] covers radius[j].
         let radius = &radius[..x.len()];
+        // Tested once: a box without periodic dimensions has no minimum-image test per
+        // candidate (`pair_delta` gives the plain difference there).
+        let periodic = domain.any_periodic();
         let mut n = 0;
         let mut m = 0;
         for k in 0..count.min(W) {
             let (i, j) = pair(k);
-            let d = if PERIODIC {
+            let d = if periodic {
                 pair_delta(domain, &x[i], &x[j])
             } else {
                 x[i] - x[j]
