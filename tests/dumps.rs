@@ -208,6 +208,11 @@ fn errors_are_located_with_suggestions() {
             "1 conversions for 2 columns",
         ),
         (
+            // Later LAMMPS's per-type form: the message says what LIGGGHTS 3.8 takes.
+            "dump d all custom 10 dump.a id x\ndump_modify d format float %20.15g\n",
+            "LIGGGHTS 3.8 takes one C-style string for the whole line",
+        ),
+        (
             "dump d all custom 10 dump.a id\ndump_modify d thresh x > 0\n",
             "not supported yet: dump_modify thresh",
         ),

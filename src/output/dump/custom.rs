@@ -68,9 +68,18 @@ impl DumpStyle for Custom {
                     Arg::Float(0.0)
                 };
                 if printf.conversions() != 1 || printf.render(&[sample]).is_err() {
-                    return Err(word.error(format!(
+                    let error = word.error(format!(
                         "format '{token}' must hold exactly one numeric conversion (%d, %g, %e, %f)"
-                    )));
+                    ));
+                    return Err(if ["line", "int", "float"].contains(&token) {
+                        error.hint(format!(
+                            "`format {token} ...` is a form of later LAMMPS versions; LIGGGHTS 3.8 \
+                             takes one C-style string for the whole line, one conversion per \
+                             column, e.g. dump_modify ID format \"%d %g %g %g\""
+                        ))
+                    } else {
+                        error
+                    });
                 }
                 formats.push(printf);
             }
