@@ -63,6 +63,17 @@ impl EasoPass {
             bridges: BridgeScratch::default(),
         }
     }
+
+    /// `(R_2, 1 / R_2)` of a contact, `R_2` the larger radius (m), as the capillary force
+    /// takes them.
+    #[inline(always)]
+    pub fn larger_radius(&self, c: &Contact) -> (f64, f64) {
+        if c.radi >= c.radj {
+            (c.radi, self.inv_radius[c.i])
+        } else {
+            (c.radj, self.inv_radius[c.j])
+        }
+    }
 }
 
 /// The Easo bridge volume (LIGGGHTS 3.8; the manual's `0.05 (V_i + V_j)` is not what it
@@ -86,19 +97,6 @@ pub fn bridge_volumes(c: &Contact, s: &EasoPass) -> (f64, f64) {
         )
     };
     (0.5 * vi * cone_i, 0.5 * vj * cone_j)
-}
-
-impl EasoPass {
-    /// `(R_2, 1 / R_2)` of a contact, `R_2` the larger radius (m), as the capillary force
-    /// takes them.
-    #[inline(always)]
-    pub fn larger_radius(&self, c: &Contact) -> (f64, f64) {
-        if c.radi >= c.radj {
-            (c.radi, self.inv_radius[c.i])
-        } else {
-            (c.radj, self.inv_radius[c.j])
-        }
-    }
 }
 
 /// The Soulie et al. capillary force (N, negative = attractive) across the gap `s` (m),
