@@ -7,6 +7,7 @@
 //! agree bit for bit.
 
 use super::FixHeader;
+use crate::contact::real::{per_component, Real, F4, LANES};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
@@ -89,7 +90,8 @@ struct Kick {
 
 impl Kick {
     /// The half step of a block of particles (the columns cut to the block, all of one
-    /// length: one bounds check per particle).
+    /// length): four particles at a time where all four are in the group ([`Kick::four`]),
+    /// one at a time elsewhere ([`Kick::one`]); both give the same numbers.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn block(
@@ -106,32 +108,127 @@ impl Kick {
         let n = mask.len();
         let (mass, radius, f, torque) = (&mass[..n], &radius[..n], &f[..n], &torque[..n]);
         let (x, v, omega) = (&mut x[..n], &mut v[..n], &mut omega[..n]);
-        for i in 0..n {
-            if mask[i] & self.group_bit == 0 {
-                continue;
+        let whole = n - n % LANES;
+        for i in (0..whole).step_by(LANES) {
+            let four = i..i + LANES;
+            if mask[four.clone()].iter().all(|&m| m & self.group_bit != 0) {
+                self.four(
+                    (&mass[four.clone()], &radius[four.clone()]),
+                    (&f[four.clone()], &torque[four.clone()]),
+                    &mut x[four.clone()],
+                    &mut v[four.clone()],
+                    &mut omega[four],
+                );
+            } else {
+                for k in four {
+                    self.one(k, mask, mass, radius, f, torque, x, v, omega);
+                }
             }
-            let m = mass[i];
-            let dtfm = self.dtf / m;
-            let fi = f[i];
-            let vi = &mut v[i];
-            vi.x += dtfm * fi.x;
-            vi.y += dtfm * fi.y;
-            vi.z += dtfm * fi.z;
-            if self.drift {
-                let vi = v[i];
-                let xi = &mut x[i];
-                xi.x += self.dt * vi.x;
-                xi.y += self.dt * vi.y;
-                xi.z += self.dt * vi.z;
-            }
-            let r = radius[i];
-            let dtirot = self.dtfrot / (r * r * m);
-            let t = torque[i];
-            let w = &mut omega[i];
-            w.x += dtirot * t.x;
-            w.y += dtirot * t.y;
-            w.z += dtirot * t.z;
         }
+        for k in whole..n {
+            self.one(k, mask, mass, radius, f, torque, x, v, omega);
+        }
+    }
+
+    /// The half step of particle `i` if it is in the group.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn one(
+        self,
+        i: usize,
+        mask: &[u32],
+        mass: &[f64],
+        radius: &[f64],
+        f: &[Vec3],
+        torque: &[Vec3],
+        x: &mut [Vec3],
+        v: &mut [Vec3],
+        omega: &mut [Vec3],
+    ) {
+        if mask[i] & self.group_bit == 0 {
+            return;
+        }
+        let m = mass[i];
+        let dtfm = self.dtf / m;
+        let fi = f[i];
+        let vi = &mut v[i];
+        vi.x += dtfm * fi.x;
+        vi.y += dtfm * fi.y;
+        vi.z += dtfm * fi.z;
+        if self.drift {
+            let vi = v[i];
+            let xi = &mut x[i];
+            xi.x += self.dt * vi.x;
+            xi.y += self.dt * vi.y;
+            xi.z += self.dt * vi.z;
+        }
+        let r = radius[i];
+        let dtirot = self.dtfrot / (r * r * m);
+        let t = torque[i];
+        let w = &mut omega[i];
+        w.x += dtirot * t.x;
+        w.y += dtirot * t.y;
+        w.z += dtirot * t.z;
+    }
+
+    /// The half step of four consecutive particles of the group, [`Kick::one`]'s
+    /// operations on each number in the same order, four at a time: the two divisions of
+    /// the four particles in one packed division each, the updates of their 12 vector
+    /// components in three packed registers (components in memory order, each particle's
+    /// coefficient spread over its three; [`AosFour`]).
+    #[inline(always)]
+    fn four(
+        self,
+        (mass, radius): (&[f64], &[f64]),
+        (f, torque): (&[Vec3], &[Vec3]),
+        x: &mut [Vec3],
+        v: &mut [Vec3],
+        omega: &mut [Vec3],
+    ) {
+        let m = F4::from_fn(|l| mass[l]);
+        let r = F4::from_fn(|l| radius[l]);
+        let dtfm = AosFour::spread(F4::splat(self.dtf) / m);
+        let dtirot = AosFour::spread(F4::splat(self.dtfrot) / (r * r * m));
+        let kick = |w: &mut [Vec3], coefficient: [F4; 3], by: [F4; 3]| {
+            let old = AosFour::load(w);
+            AosFour::store(w, per_component(|c| old[c] + coefficient[c] * by[c]));
+        };
+        kick(v, dtfm, AosFour::load(f));
+        if self.drift {
+            kick(x, [F4::splat(self.dt); 3], AosFour::load(v));
+        }
+        kick(omega, dtirot, AosFour::load(torque));
+    }
+}
+
+/// Four consecutive vectors as three packed registers: their 12 components in memory
+/// order (`x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3`), so that loading and storing them
+/// are whole-register moves.
+struct AosFour;
+
+impl AosFour {
+    /// Component `k` (0..12) in memory order of four vectors: vector `k / 3`, axis `k % 3`.
+    #[inline(always)]
+    fn load(a: &[Vec3]) -> [F4; 3] {
+        let a = &a[..LANES];
+        per_component(|c| F4::from_fn(|l| a[(4 * c + l) / 3][(4 * c + l) % 3]))
+    }
+
+    #[inline(always)]
+    fn store(a: &mut [Vec3], packed: [F4; 3]) {
+        let a = &mut a[..LANES];
+        for (c, p) in packed.iter().enumerate() {
+            for (l, value) in p.lanes().into_iter().enumerate() {
+                a[(4 * c + l) / 3][(4 * c + l) % 3] = value;
+            }
+        }
+    }
+
+    /// One value per vector, repeated for each of its three components.
+    #[inline(always)]
+    fn spread(per_vector: F4) -> [F4; 3] {
+        let d = per_vector.lanes();
+        per_component(|c| F4::from_fn(|l| d[(4 * c + l) / 3]))
     }
 }
 
@@ -158,5 +255,67 @@ impl Fix for NveSphere {
 
     fn final_integrate(&mut self, ctx: &mut StepContext) {
         self.kick(ctx, false);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The columns of `n` particles with varied masses, radii, forces and torques, particles 5,
+    /// 6 and 21 outside group 2 (bit 2): blocks 0, 2, 3 and 4 are whole, block 1 is not.
+    fn columns(n: usize) -> (Vec<u32>, Vec<f64>, Vec<f64>, [Vec<Vec3>; 5]) {
+        let value = |k: usize| ((k * 7919 % 1009) as f64 - 504.5) * 1.37e-3;
+        let vectors = |s: usize| {
+            (0..n)
+                .map(|i| Vec3::new(value(s + 3 * i), value(s + 3 * i + 1), value(s + 3 * i + 2)))
+                .collect()
+        };
+        (
+            (0..n)
+                .map(|i| if [5, 6, 21].contains(&i) { 1 } else { 3 })
+                .collect(),
+            (0..n).map(|i| 1e-5 * (1.0 + value(i).abs())).collect(),
+            (0..n).map(|i| 1e-3 * (1.0 + value(i + 5).abs())).collect(),
+            [
+                vectors(11),
+                vectors(13),
+                vectors(17),
+                vectors(19),
+                vectors(23),
+            ],
+        )
+    }
+
+    /// Four at a time gives bit for bit what one at a time gives, with and without drift,
+    /// for blocks with members outside the group and a tail shorter than four.
+    #[test]
+    fn four_at_a_time_equals_one_at_a_time() {
+        for drift in [true, false] {
+            let k = Kick {
+                group_bit: 2,
+                dtf: 0.5e-5,
+                dtfrot: 0.5e-5 / SPHERE_INERTIA,
+                dt: 1e-5,
+                drift,
+            };
+            let (mask, mass, radius, [f, torque, x0, v0, w0]) = columns(23);
+            let (mut x, mut v, mut w) = (x0.clone(), v0.clone(), w0.clone());
+            k.block(&mask, &mass, &radius, &f, &torque, &mut x, &mut v, &mut w);
+            let (mut xs, mut vs, mut ws) = (x0, v0, w0);
+            for i in 0..mask.len() {
+                k.one(
+                    i, &mask, &mass, &radius, &f, &torque, &mut xs, &mut vs, &mut ws,
+                );
+            }
+            let bits = |a: &[Vec3]| -> Vec<u64> {
+                a.iter()
+                    .flat_map(|u| u.iter().map(|c| c.to_bits()))
+                    .collect()
+            };
+            assert_eq!(bits(&x), bits(&xs));
+            assert_eq!(bits(&v), bits(&vs));
+            assert_eq!(bits(&w), bits(&ws));
+        }
     }
 }
