@@ -230,29 +230,50 @@ fn flat_index(c: [usize; 3], cells: [usize; 3]) -> usize {
     (c[2] * cells[1] + c[1]) * cells[0] + c[0]
 }
 
-/// The flat indices of cell `ci` and its neighbours (up to 27) in a grid of `cells` cells,
-/// wrapping around periodic dimensions of at least 3 cells, appended to `out`.
-fn stencil(ci: [usize; 3], cells: [usize; 3], domain: &Domain, out: &mut Vec<usize>) {
+/// The members of cell `ci` and its neighbours (up to 27 cells; periodic dimensions of at
+/// least 3 cells wrap around) as ranges of the cell-ordered member list, whose cell `c`
+/// holds `start[c]..start[c + 1]`: the up to three x-adjacent cells of each of the nine
+/// (y, z) rows of the stencil are consecutive in flat order, so a row is one range, or two
+/// where it wraps around x. The cells are distinct, so every member appears once.
+fn stencil_runs(
+    ci: [usize; 3],
+    cells: [usize; 3],
+    domain: &Domain,
+    start: &[usize],
+    out: &mut Vec<Range<usize>>,
+) {
+    // The neighbour `off` (-1, 0, 1) of `ci` along `d`, wrapped or absent.
+    let along = |d: usize, off: i64| -> Option<usize> {
+        let (k, m) = (ci[d] as i64 + off, cells[d] as i64);
+        if (0..m).contains(&k) {
+            Some(k as usize)
+        } else if domain.periodic(d) && m >= 3 {
+            Some(k.rem_euclid(m) as usize)
+        } else {
+            None
+        }
+    };
     for dz in -1i64..=1 {
         for dy in -1i64..=1 {
-            for dx in -1i64..=1 {
-                let mut c = [0usize; 3];
-                let mut valid = true;
-                for (d, off) in [dx, dy, dz].into_iter().enumerate() {
-                    let k = ci[d] as i64 + off;
-                    let m = cells[d] as i64;
-                    c[d] = if (0..m).contains(&k) {
-                        k as usize
-                    } else if domain.periodic(d) && m >= 3 {
-                        k.rem_euclid(m) as usize
-                    } else {
-                        valid = false;
-                        0
-                    };
+            let (Some(cy), Some(cz)) = (along(1, dy), along(2, dz)) else {
+                continue;
+            };
+            let mut run = |from: usize, to: usize| {
+                out.push(
+                    start[flat_index([from, cy, cz], cells)]
+                        ..start[flat_index([to, cy, cz], cells) + 1],
+                );
+            };
+            match (along(0, -1), along(0, 1)) {
+                (Some(left), Some(right)) if left > ci[0] => {
+                    run(0, right);
+                    run(left, left);
                 }
-                if valid {
-                    out.push(flat_index(c, cells));
+                (Some(left), Some(right)) if right < ci[0] => {
+                    run(left, ci[0]);
+                    run(right, right);
                 }
+                (left, right) => run(left.unwrap_or(ci[0]), right.unwrap_or(ci[0])),
             }
         }
     }
@@ -324,36 +345,42 @@ pub fn find_pairs(
         members[fill[c]] = i as u32;
         fill[c] += 1;
     }
+    // The members' positions and radii in cell order: the search reads them as streams.
+    let xs: Vec<Vec3> = members.iter().map(|&j| p.x[j as usize]).collect();
+    let rs: Vec<f64> = members.iter().map(|&j| p.radius[j as usize]).collect();
     let order = PartnerOrder::new(domain, cutoff);
+    let periodic = domain.any_periodic();
+    let excluding = !(settings.exclude_types.is_empty() && settings.exclude_groups.is_empty());
     let mut pairs = Candidates::new();
-    let mut neighbours = Vec::with_capacity(27);
+    let mut runs = Vec::with_capacity(18);
     let mut stencil_of = None;
     let mut mine = Vec::new();
     for i in 0..n {
         let ci = cell_of(&p.x[i]);
         // The stencil of the previous particle's cell serves again (sorted particles come
-        // cell by cell). Its cells are distinct (a periodic dimension wraps only with at
-        // least 3 cells) and in any order: the row is sorted below.
+        // cell by cell); the row is sorted below, so the order of the runs does not matter.
         if stencil_of != Some(ci) {
             stencil_of = Some(ci);
-            neighbours.clear();
-            stencil(ci, cells, domain, &mut neighbours);
+            runs.clear();
+            stencil_runs(ci, cells, domain, &start, &mut runs);
         }
         mine.clear();
-        for &c in &neighbours {
-            // A cell's members are in increasing index order: the partners j > i are a tail.
-            let cell = &members[start[c]..start[c + 1]];
-            let later = &cell[cell.partition_point(|&j| j as usize <= i)..];
-            for &j in later {
-                let j = j as usize;
-                if settings.excluded(p, i, j) {
-                    continue;
+        let (xi, ri) = (p.x[i], p.radius[i]);
+        for run in &runs {
+            for k in run.clone() {
+                let j = members[k] as usize;
+                let mut d = xi - xs[k];
+                if periodic {
+                    d = domain.minimum_image(d);
                 }
-                let d = domain.minimum_image(p.x[i] - p.x[j]);
-                let reach = (p.radius[i] + p.radius[j]) * range + settings.skin;
-                if d.norm_squared() <= reach * reach {
-                    let seen = p.x[i] - d;
-                    let image = seen != p.x[j];
+                let reach = (ri + rs[k]) * range + settings.skin;
+                // Every member is tested, the pair kept once, by its lower index.
+                if j > i
+                    && d.norm_squared() <= reach * reach
+                    && !(excluding && settings.excluded(p, i, j))
+                {
+                    let seen = xi - d;
+                    let image = seen != xs[k];
                     mine.push((order.bin(&seen), image, j));
                 }
             }
