@@ -50,10 +50,27 @@ impl NveSphere {
         let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
         let n = p.len();
-        let (mask, mass, radius) = (&p.mask[..n], &p.mass[..n], &p.radius[..n]);
-        let (f, torque) = (&p.f[..n], &p.torque[..n]);
-        let (x, v, omega) = (&mut p.x[..n], &mut p.v[..n], &mut p.omega[..n]);
+        let whole = Block {
+            mask: &p.mask[..n],
+            mass: &p.mass[..n],
+            radius: &p.radius[..n],
+            f: &p.f[..n],
+            torque: &p.torque[..n],
+            x: &mut p.x[..n],
+            v: &mut p.v[..n],
+            omega: &mut p.omega[..n],
+        };
         if threads {
+            let Block {
+                mask,
+                mass,
+                radius,
+                f,
+                torque,
+                x,
+                v,
+                omega,
+            } = whole;
             (
                 mask.par_chunks(BLOCK),
                 mass.par_chunks(BLOCK),
@@ -66,12 +83,34 @@ impl NveSphere {
             )
                 .into_par_iter()
                 .for_each(|(mask, mass, radius, f, torque, x, v, omega)| {
-                    k.block(mask, mass, radius, f, torque, x, v, omega)
+                    k.block(Block {
+                        mask,
+                        mass,
+                        radius,
+                        f,
+                        torque,
+                        x,
+                        v,
+                        omega,
+                    })
                 });
         } else {
-            k.block(mask, mass, radius, f, torque, x, v, omega);
+            k.block(whole);
         }
     }
+}
+
+/// The columns a half step reads and writes, cut to one block of particles (all of one
+/// length).
+struct Block<'a> {
+    mask: &'a [u32],
+    mass: &'a [f64],
+    radius: &'a [f64],
+    f: &'a [Vec3],
+    torque: &'a [Vec3],
+    x: &'a mut [Vec3],
+    v: &'a mut [Vec3],
+    omega: &'a mut [Vec3],
 }
 
 /// The coefficients of one half step.
@@ -89,83 +128,61 @@ struct Kick {
 }
 
 impl Kick {
-    /// The half step of a block of particles (the columns cut to the block, all of one
-    /// length): four particles at a time where all four are in the group ([`Kick::four`]),
-    /// one at a time elsewhere ([`Kick::one`]); both give the same numbers.
+    /// The half step of a block of particles: four particles at a time where all four are
+    /// in the group ([`Kick::four`]), one at a time elsewhere ([`Kick::one`]); both give
+    /// the same numbers.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn block(
-        self,
-        mask: &[u32],
-        mass: &[f64],
-        radius: &[f64],
-        f: &[Vec3],
-        torque: &[Vec3],
-        x: &mut [Vec3],
-        v: &mut [Vec3],
-        omega: &mut [Vec3],
-    ) {
-        let n = mask.len();
-        let (mass, radius, f, torque) = (&mass[..n], &radius[..n], &f[..n], &torque[..n]);
-        let (x, v, omega) = (&mut x[..n], &mut v[..n], &mut omega[..n]);
+    fn block(self, mut b: Block) {
+        let n = b.mask.len();
         let whole = n - n % LANES;
         for i in (0..whole).step_by(LANES) {
             let four = i..i + LANES;
-            if mask[four.clone()].iter().all(|&m| m & self.group_bit != 0) {
+            if b.mask[four.clone()]
+                .iter()
+                .all(|&m| m & self.group_bit != 0)
+            {
                 self.four(
-                    (&mass[four.clone()], &radius[four.clone()]),
-                    (&f[four.clone()], &torque[four.clone()]),
-                    &mut x[four.clone()],
-                    &mut v[four.clone()],
-                    &mut omega[four],
+                    (&b.mass[four.clone()], &b.radius[four.clone()]),
+                    (&b.f[four.clone()], &b.torque[four.clone()]),
+                    &mut b.x[four.clone()],
+                    &mut b.v[four.clone()],
+                    &mut b.omega[four],
                 );
             } else {
                 for k in four {
-                    self.one(k, mask, mass, radius, f, torque, x, v, omega);
+                    self.one(k, &mut b);
                 }
             }
         }
         for k in whole..n {
-            self.one(k, mask, mass, radius, f, torque, x, v, omega);
+            self.one(k, &mut b);
         }
     }
 
-    /// The half step of particle `i` if it is in the group.
+    /// The half step of particle `i` of the block if it is in the group.
     #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn one(
-        self,
-        i: usize,
-        mask: &[u32],
-        mass: &[f64],
-        radius: &[f64],
-        f: &[Vec3],
-        torque: &[Vec3],
-        x: &mut [Vec3],
-        v: &mut [Vec3],
-        omega: &mut [Vec3],
-    ) {
-        if mask[i] & self.group_bit == 0 {
+    fn one(self, i: usize, b: &mut Block) {
+        if b.mask[i] & self.group_bit == 0 {
             return;
         }
-        let m = mass[i];
+        let m = b.mass[i];
         let dtfm = self.dtf / m;
-        let fi = f[i];
-        let vi = &mut v[i];
+        let fi = b.f[i];
+        let vi = &mut b.v[i];
         vi.x += dtfm * fi.x;
         vi.y += dtfm * fi.y;
         vi.z += dtfm * fi.z;
         if self.drift {
-            let vi = v[i];
-            let xi = &mut x[i];
+            let vi = b.v[i];
+            let xi = &mut b.x[i];
             xi.x += self.dt * vi.x;
             xi.y += self.dt * vi.y;
             xi.z += self.dt * vi.z;
         }
-        let r = radius[i];
+        let r = b.radius[i];
         let dtirot = self.dtfrot / (r * r * m);
-        let t = torque[i];
-        let w = &mut omega[i];
+        let t = b.torque[i];
+        let w = &mut b.omega[i];
         w.x += dtirot * t.x;
         w.y += dtirot * t.y;
         w.z += dtirot * t.z;
@@ -301,12 +318,21 @@ mod tests {
             };
             let (mask, mass, radius, [f, torque, x0, v0, w0]) = columns(23);
             let (mut x, mut v, mut w) = (x0.clone(), v0.clone(), w0.clone());
-            k.block(&mask, &mass, &radius, &f, &torque, &mut x, &mut v, &mut w);
             let (mut xs, mut vs, mut ws) = (x0, v0, w0);
+            let block = |x, v, omega| Block {
+                mask: &mask,
+                mass: &mass,
+                radius: &radius,
+                f: &f,
+                torque: &torque,
+                x,
+                v,
+                omega,
+            };
+            k.block(block(&mut x, &mut v, &mut w));
+            let mut one_by_one = block(&mut xs, &mut vs, &mut ws);
             for i in 0..mask.len() {
-                k.one(
-                    i, &mask, &mass, &radius, &f, &torque, &mut xs, &mut vs, &mut ws,
-                );
+                k.one(i, &mut one_by_one);
             }
             let bits = |a: &[Vec3]| -> Vec<u64> {
                 a.iter()
