@@ -352,6 +352,7 @@ pub fn find_pairs(
     let periodic = domain.any_periodic();
     let excluding = !(settings.exclude_types.is_empty() && settings.exclude_groups.is_empty());
     let mut pairs = Candidates::new();
+    // Nine rows of the stencil, each one range or two.
     let mut runs = Vec::with_capacity(18);
     let mut stencil_of = None;
     let mut mine = Vec::new();

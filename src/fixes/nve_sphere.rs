@@ -61,39 +61,7 @@ impl NveSphere {
             omega: &mut p.omega[..n],
         };
         if threads {
-            let Block {
-                mask,
-                mass,
-                radius,
-                f,
-                torque,
-                x,
-                v,
-                omega,
-            } = whole;
-            (
-                mask.par_chunks(BLOCK),
-                mass.par_chunks(BLOCK),
-                radius.par_chunks(BLOCK),
-                f.par_chunks(BLOCK),
-                torque.par_chunks(BLOCK),
-                x.par_chunks_mut(BLOCK),
-                v.par_chunks_mut(BLOCK),
-                omega.par_chunks_mut(BLOCK),
-            )
-                .into_par_iter()
-                .for_each(|(mask, mass, radius, f, torque, x, v, omega)| {
-                    k.block(Block {
-                        mask,
-                        mass,
-                        radius,
-                        f,
-                        torque,
-                        x,
-                        v,
-                        omega,
-                    })
-                });
+            whole.par_blocks().for_each(|b| k.block(b));
         } else {
             k.block(whole);
         }
@@ -111,6 +79,33 @@ struct Block<'a> {
     x: &'a mut [Vec3],
     v: &'a mut [Vec3],
     omega: &'a mut [Vec3],
+}
+
+impl<'a> Block<'a> {
+    /// The block cut into blocks of [`BLOCK`] particles, for the rayon threads.
+    fn par_blocks(self) -> impl ParallelIterator<Item = Block<'a>> {
+        (
+            self.mask.par_chunks(BLOCK),
+            self.mass.par_chunks(BLOCK),
+            self.radius.par_chunks(BLOCK),
+            self.f.par_chunks(BLOCK),
+            self.torque.par_chunks(BLOCK),
+            self.x.par_chunks_mut(BLOCK),
+            self.v.par_chunks_mut(BLOCK),
+            self.omega.par_chunks_mut(BLOCK),
+        )
+            .into_par_iter()
+            .map(|(mask, mass, radius, f, torque, x, v, omega)| Block {
+                mask,
+                mass,
+                radius,
+                f,
+                torque,
+                x,
+                v,
+                omega,
+            })
+    }
 }
 
 /// The coefficients of one half step.
