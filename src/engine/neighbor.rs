@@ -168,15 +168,26 @@ impl NeighborState {
             let n = p.len();
             let (x, hold) = (&p.x[..n], &self.x_hold[..n]);
             let (r, r_hold) = (&p.radius[..n], &self.r_hold[..n]);
+            // A particle that did not grow moved too far iff `d2 > (skin/2)^2`: that test
+            // for all, branch-free; the few decks whose particles grow (fix adapt) get
+            // the exact test of `too_far` for their block afterwards.
+            let quarter = 0.25 * settings.skin * settings.skin;
             let scan = |block: Range<usize>| {
                 let (x, hold) = (&x[block.clone()], &hold[block.clone()]);
                 let (r, r_hold) = (&r[block.clone()], &r_hold[block.clone()]);
                 let mut moved = false;
+                let mut grew = false;
                 let mut finite = true;
                 for i in 0..x.len() {
                     let d2 = (x[i] - hold[i]).norm_squared();
                     finite &= d2.is_finite();
-                    moved |= too_far(settings, d2, r[i] - r_hold[i]);
+                    moved |= d2 > quarter;
+                    grew |= r[i] - r_hold[i] > 0.0;
+                }
+                if grew {
+                    moved = (0..x.len()).any(|i| {
+                        too_far(settings, (x[i] - hold[i]).norm_squared(), r[i] - r_hold[i])
+                    });
                 }
                 (moved, finite)
             };
@@ -491,6 +502,44 @@ mod tests {
             q.x[1].y = 0.0;
             q.x[2].z = f64::INFINITY;
             assert_eq!(state.check(&settings, &q, threads), Check::NotFinite(2));
+        }
+    }
+
+    /// The displacement check: a particle that moved more than half the skin triggers a
+    /// rebuild; one that moved less does only if its growth makes up the rest
+    /// (`sqrt(d2) + growth > skin/2`), on one thread and several.
+    #[test]
+    fn the_check_counts_growth_towards_half_the_skin() {
+        let mut p = Particles::default();
+        for k in 0..9 {
+            p.push(NewParticle {
+                id: k + 1,
+                kind: 1,
+                x: Vec3::new(k as f64 * 0.01, 0.0, 0.0),
+                radius: 0.001,
+                density: 2500.0,
+            });
+        }
+        let settings = NeighborSettings {
+            delay: 0,
+            ..NeighborSettings::default()
+        };
+        let half = 0.5 * settings.skin;
+        for threads in [false, true] {
+            let check = |moved: f64, grown: f64| {
+                let mut state = NeighborState::default();
+                state.built(&p);
+                let mut q = p.clone();
+                q.x[7].y += moved;
+                q.radius[7] += grown;
+                state.check(&settings, &q, threads)
+            };
+            assert_eq!(check(0.9 * half, 0.0), Check::Keep);
+            assert_eq!(check(1.1 * half, 0.0), Check::Rebuild);
+            assert_eq!(check(0.9 * half, 0.2 * half), Check::Rebuild);
+            assert_eq!(check(0.7 * half, 0.2 * half), Check::Keep);
+            // Shrinking does not count: the plain test.
+            assert_eq!(check(0.9 * half, -0.5 * half), Check::Keep);
         }
     }
 
