@@ -257,18 +257,21 @@ impl HeatGran {
     }
 
     /// The touching pairs of the list in which one particle is in the group, in list order,
-    /// into `self.touching`, as the step's pair force pass recorded them (the same test as
-    /// [`Self::pair_flow`]). Branch-free: in a bed where most listed pairs are apart, a
+    /// into the front of `self.touching`, as the step's pair force pass recorded them (the
+    /// same test as [`Self::pair_flow`]); returns their number. The buffer only grows: it
+    /// is not refilled with zeros each step. Branch-free: in a bed where most listed pairs are apart, a
     /// branch per pair would mostly be mispredicted. Flat over the entries when the list
     /// has its owner column (a falling bed's rows are a few entries long), else row by row.
-    fn find_touching(&mut self, pairs: &PairList, p: &Particles) {
+    fn find_touching(&mut self, pairs: &PairList, p: &Particles) -> usize {
         let touches = pairs
             .touching()
             .expect("recorded, since this fix reads touching pairs");
         let bit = self.group_bit;
         let in_group = |i: usize| p.mask[i] & bit != 0;
         let found = &mut self.touching;
-        found.resize(pairs.len(), (0, 0));
+        if found.len() < pairs.len() {
+            found.resize(pairs.len(), (0, 0));
+        }
         let mut n = 0;
         let mut record = |i: u32, in_i: bool, j: u32, touch: bool| {
             // Short-circuit: when the owner is in the group (every pair for group all)
@@ -290,7 +293,7 @@ impl HeatGran {
                 }
             }
         }
-        found.truncate(n);
+        n
     }
 
     /// The conduction pass over the pair list (step 2 of the module documentation).
@@ -309,14 +312,14 @@ impl HeatGran {
             area.fill(0.0);
             count.fill(0.0);
         }
-        self.find_touching(pairs, p);
+        let found = self.find_touching(pairs, p);
         let c = Columns::new(p);
         // Cut to the particle count, as the columns of `c`: one bounds check per index.
         let n = p.len();
         let into = &mut flux[..n];
         let (per_particle, _) = directional.as_chunks_mut::<3>();
         let directed = &mut per_particle[..n];
-        for &(i, j) in &self.touching {
+        for &(i, j) in &self.touching[..found] {
             let (i, j) = (i as usize, j as usize);
             let del = pair_delta(ctx.domain, &c.x[i], &c.x[j]);
             // Listed as touching by this step's pair pass: the test of `pair_flow` holds.
@@ -477,8 +480,6 @@ impl Fix for HeatGran {
         p.properties.put(TEMP, temp);
     }
 
-    /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
-    /// has read the capacities.
     fn contact_heat_flow(&self, p: &Particles, i: usize, j: usize, delta: &Vec3) -> Option<f64> {
         if self.conductivity_factor.is_empty() {
             return None;
@@ -488,6 +489,8 @@ impl Fix for HeatGran {
         Some(self.pair_flow(&c, i, j, delta).map_or(0.0, |(q, _)| q))
     }
 
+    /// `Σ c_p m T` (J) over every particle, in particle order; `None` before the first run
+    /// has read the capacities.
     fn scalar(&self, particles: &Particles) -> Option<f64> {
         if self.capacity.is_empty() {
             return None;
