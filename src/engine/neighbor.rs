@@ -474,13 +474,10 @@ mod tests {
     use crate::engine::domain::Boundary;
     use crate::engine::particles::NewParticle;
 
-    /// A position that turned NaN or infinite is caught by the per-step check, in the
-    /// displacement test and between allowed builds alike (the run loop then stops naming
-    /// the particle and the step).
-    #[test]
-    fn the_check_reports_non_finite_positions() {
+    /// `n` spheres of radius 1 mm, 1 cm apart along x.
+    fn row_of(n: i64) -> Particles {
         let mut p = Particles::default();
-        for k in 0..3 {
+        for k in 0..n {
             p.push(NewParticle {
                 id: k + 1,
                 kind: 1,
@@ -489,6 +486,15 @@ mod tests {
                 density: 2500.0,
             });
         }
+        p
+    }
+
+    /// A position that turned NaN or infinite is caught by the per-step check, in the
+    /// displacement test and between allowed builds alike (the run loop then stops naming
+    /// the particle and the step).
+    #[test]
+    fn the_check_reports_non_finite_positions() {
+        let p = row_of(3);
         for (delay, threads) in [(0, false), (0, true), (10, false)] {
             let settings = NeighborSettings {
                 delay,
@@ -510,16 +516,7 @@ mod tests {
     /// (`sqrt(d2) + growth > skin/2`), on one thread and several.
     #[test]
     fn the_check_counts_growth_towards_half_the_skin() {
-        let mut p = Particles::default();
-        for k in 0..9 {
-            p.push(NewParticle {
-                id: k + 1,
-                kind: 1,
-                x: Vec3::new(k as f64 * 0.01, 0.0, 0.0),
-                radius: 0.001,
-                density: 2500.0,
-            });
-        }
+        let p = row_of(9);
         let settings = NeighborSettings {
             delay: 0,
             ..NeighborSettings::default()

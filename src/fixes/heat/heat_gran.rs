@@ -259,9 +259,10 @@ impl HeatGran {
     /// The touching pairs of the list in which one particle is in the group, in list order,
     /// into the front of `self.touching`, as the step's pair force pass recorded them (the
     /// same test as [`Self::pair_flow`]); returns their number. The buffer only grows: it
-    /// is not refilled with zeros each step. Branch-free: in a bed where most listed pairs are apart, a
-    /// branch per pair would mostly be mispredicted. Flat over the entries when the list
-    /// has its owner column (a falling bed's rows are a few entries long), else row by row.
+    /// is not refilled with zeros each step. Branch-free: in a bed where most listed pairs
+    /// are apart, a branch per pair would mostly be mispredicted. Flat over the entries
+    /// when the list has its owner column (a falling bed's rows are a few entries long),
+    /// else row by row.
     fn find_touching(&mut self, pairs: &PairList, p: &Particles) -> usize {
         let touches = pairs
             .touching()
