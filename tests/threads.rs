@@ -1,7 +1,8 @@
 //! The parallel loops give bitwise the same trajectory as the serial ones: a dense FCC bed of
 //! overlapping particles run with one and with two threads prints identical 17-digit thermo
 //! values. 864 particles (about 4000 listed pairs) are above the pair loop's parallel
-//! threshold of 2048 pairs; 8788 are also above the per-particle loops' threshold of 8192
+//! threshold of 2048 pairs (and have enough contacts for it, [`assert_pairs_in_parallel`]);
+//! 8788 are also above the per-particle loops' threshold of 8192
 //! particles (nve/sphere, gravity, the neighbour-list check; `engine::parallel`). A sparse
 //! jittered bed, whose listed pairs mostly do not touch, takes the pair loop's selecting
 //! path (`Kernel::selects`) instead; the same bed with easo liquid bridges and two liquid
@@ -54,7 +55,9 @@ fix             integr all nve/sphere
 variable        x7 equal x[7]
 variable        w7 equal omegay[7]
 variable        f100 equal fz[100]
-thermo_style    custom step atoms ke v_x7 v_w7 v_f100
+compute         cn all contact/atom
+compute         cnsum all reduce sum c_cn
+thermo_style    custom step atoms ke v_x7 v_w7 v_f100 c_cnsum
 thermo_modify   format float %.17g
 thermo          50
 run             200
@@ -83,6 +86,11 @@ fn run(text: &str, threads: &str) -> (tempfile::TempDir, String) {
 
 fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
     let (_dir, text) = run(&deck(fill, lattice), threads);
+    thermo_of(&text)
+}
+
+/// The header and thermo lines of the one run `text` printed.
+fn thermo_of(text: &str) -> Vec<String> {
     let lines: Vec<String> = text
         .lines()
         .skip_while(|l| !l.trim_start().starts_with("Step"))
@@ -96,12 +104,33 @@ fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
     lines
 }
 
+/// Asserts that the pair loop ran on the threads over the first half of the run (steps 0
+/// to 100) of the thermo `lines`: besides 2048 listed pairs, it needs one interacting
+/// entry per four particles (`PARALLEL_MIN_INTERACTING_PER_PARTICLE`), and the touching
+/// pairs (half the summed contact counts, the last column) are some of the interacting
+/// entries. (The smallest dense bed, unconfined, springs apart: by step 150 it has too
+/// few contacts left and the rest of the run is serial.)
+fn assert_pairs_in_parallel(lines: &[String]) {
+    for line in &lines[1..4] {
+        let columns: Vec<f64> = line
+            .split_whitespace()
+            .map(|c| c.parse().unwrap())
+            .collect();
+        let (atoms, touching) = (columns[1], columns[columns.len() - 1] / 2.0);
+        assert!(
+            4.0 * touching >= atoms,
+            "too few contacts for the parallel pair loop: {line}"
+        );
+    }
+}
+
 /// Runs the bed with `atoms` particles on one and two threads and compares.
 fn check(fill: f64, lattice: &str, atoms: &str) {
     let one = thermo_lines(fill, lattice, "1");
     let two = thermo_lines(fill, lattice, "2");
     assert_eq!(one, two);
     assert_eq!(one[1].split_whitespace().nth(1), Some(atoms));
+    assert_pairs_in_parallel(&one);
     // The deck really has contacts: the kinetic energy changes from its initial value.
     assert_ne!(
         one[1].split_whitespace().nth(2),
@@ -154,6 +183,7 @@ dump_modify d sort id format \"%d{}\"",
             ),
         );
     let (dir, printed) = run(&wet, threads);
+    assert_pairs_in_parallel(&thermo_of(&printed));
     let pairs = printed
         .lines()
         .find_map(|l| l.strip_prefix("Total # of neighbors = "))

@@ -26,6 +26,11 @@ use std::ops::Range;
 /// Lists shorter than this run the serial loop: below it, spreading the work over threads
 /// costs more than it saves.
 const PARALLEL_MIN_PAIRS: usize = 2048;
+
+/// Passes with fewer interacting entries than one per this many particles (at the last
+/// pass) run the serial loop: the parallel loop's copies of the force columns cost in
+/// proportion to the particles, its gain in proportion to the contacts.
+const PARALLEL_MIN_INTERACTING_PER_PARTICLE: usize = 4;
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
 
@@ -1180,7 +1185,10 @@ where
     }
 
     fn pairs_in_parallel(&self, pairs: &PairList) -> bool {
-        !C::PER_PASS_STATE && pairs.len() >= PARALLEL_MIN_PAIRS && rayon::current_num_threads() > 1
+        !C::PER_PASS_STATE
+            && pairs.len() >= PARALLEL_MIN_PAIRS
+            && PARALLEL_MIN_INTERACTING_PER_PARTICLE * pairs.interacting() >= pairs.owners()
+            && rayon::current_num_threads() > 1
     }
 
     fn compute_wall(
