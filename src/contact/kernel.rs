@@ -27,6 +27,11 @@ use std::ops::Range;
 /// costs more than it saves.
 const PARALLEL_MIN_PAIRS: usize = 2048;
 
+/// The cost of an entry in range in a selecting pass, in units of that of an entry out of
+/// range, for cutting the rows among the threads: an estimate (the contact's kinematics and
+/// models against a candidate's distance test).
+const SELECTED_ENTRY_COST: usize = 8;
+
 /// Passes with fewer interacting entries than one per this many particles (at the last
 /// pass) run the serial loop: the parallel loop's copies of the force columns cost in
 /// proportion to the particles, its gain in proportion to the contacts.
@@ -342,6 +347,15 @@ where
     ) {
         let threads = rayon::current_num_threads();
         let select = Self::selects(pairs);
+        // A selecting pass's work is in its entries in range, which a settling bed does not
+        // spread like its entries (the settled bottom's touch, the falling top's do not).
+        let ff = self.range_factor * self.range_factor;
+        let cost = select.then_some(|i: usize, j: u32| {
+            let j = j as usize;
+            let radsum = p.radius[i] + p.radius[j];
+            let near = pair_delta(domain, &p.x[i], &p.x[j]).norm_squared() < ff * radsum * radsum;
+            1 + SELECTED_ENTRY_COST * usize::from(near)
+        });
         let ParallelParts {
             list:
                 ListParts {
@@ -354,7 +368,7 @@ where
                 },
             split,
             buffers,
-        } = pairs.parallel_parts(threads, select);
+        } = pairs.parallel_parts(threads, select, cost);
         let lists = RowLists {
             offsets,
             partners,

@@ -376,11 +376,29 @@ impl PairList {
     }
 
     /// What the parallel force loop needs for `threads` threads: the row offsets, the
-    /// partners, the histories, the history length and the split of the rows.
-    pub(crate) fn parallel_parts(&mut self, threads: usize, owners: bool) -> ParallelParts<'_> {
+    /// partners, the histories, the history length and the split of the rows, made (on
+    /// first use after each rebuild) for equal sums of `cost(owner, partner)` over the
+    /// blocks' entries if given, else for equal numbers of entries.
+    pub(crate) fn parallel_parts(
+        &mut self,
+        threads: usize,
+        owners: bool,
+        cost: Option<impl Fn(usize, u32) -> usize>,
+    ) -> ParallelParts<'_> {
         let threads = threads.clamp(1, ThreadSplit::MAX_BLOCKS);
         if self.split.as_ref().is_none_or(|s| s.threads() != threads) {
-            self.split = Some(ThreadSplit::new(&self.offsets, &self.partners, threads));
+            let (offsets, partners) = (&self.offsets, &self.partners);
+            let costs = cost.map(|cost| {
+                let mut sums = Vec::with_capacity(offsets.len());
+                sums.push(0);
+                for (i, w) in offsets.windows(2).enumerate() {
+                    let row: usize = partners[w[0]..w[1]].iter().map(|&j| cost(i, j)).sum();
+                    sums.push(sums[i] + row);
+                }
+                sums
+            });
+            let before = costs.as_deref().unwrap_or(offsets);
+            self.split = Some(ThreadSplit::new(offsets, partners, before, threads));
         }
         self.buffers.resize_with(threads, BlockBuffers::default);
         self.make_owners(owners);
@@ -446,9 +464,9 @@ pub(crate) struct ParallelParts<'a> {
     pub buffers: &'a mut [BlockBuffers],
 }
 
-/// The rows of the pair list cut into one contiguous block per thread (about equal numbers
-/// of entries), and each particle's *home* thread: the thread of the first entry it takes
-/// part in (as owner or partner).
+/// The rows of the pair list cut into one contiguous block per thread (about equal costs,
+/// see [`PairList::parallel_parts`]), and each particle's *home* thread: the thread of the
+/// first entry it takes part in (as owner or partner).
 ///
 /// In the serial loop a particle's force is the sum of its contributions in entry order.
 /// Blocks are in entry order, so a particle's contributions from its home block come first:
@@ -470,15 +488,17 @@ impl ThreadSplit {
     pub const MAX_BLOCKS: usize = u8::MAX as usize;
 
     /// The split of the rows `offsets` (CSR, `partners`) into `threads` blocks
-    /// (1..=[`ThreadSplit::MAX_BLOCKS`]).
-    fn new(offsets: &[usize], partners: &[u32], threads: usize) -> Self {
+    /// (1..=[`ThreadSplit::MAX_BLOCKS`]) of about equal costs, `before[i]` being the cost of
+    /// the rows before row i (non-decreasing, one more than the rows; `offsets` itself for
+    /// equal numbers of entries).
+    fn new(offsets: &[usize], partners: &[u32], before: &[usize], threads: usize) -> Self {
         let n = offsets.len() - 1;
-        let total = partners.len();
+        let total = before[n];
         let mut rows = vec![0];
         for t in 1..threads {
             let target = total * t / threads;
             let start = *rows.last().expect("not empty");
-            let row = start + offsets[start..n].partition_point(|&o| o < target);
+            let row = start + before[start..n].partition_point(|&o| o < target);
             rows.push(row.min(n));
         }
         rows.push(n);
@@ -628,12 +648,29 @@ mod tests {
     fn thread_split_balances_entries_and_homes_particles_at_their_first_entry() {
         let offsets = [0, 2, 3, 5, 6, 6, 6];
         let partners = [1, 3, 2, 4, 3, 4];
-        let split = ThreadSplit::new(&offsets, &partners, 2);
+        let split = ThreadSplit::new(&offsets, &partners, &offsets, 2);
         assert_eq!(split.threads(), 2);
         assert_eq!((split.rows(0), split.rows(1)), (0..2, 2..6));
         let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
         assert_eq!(homes, [0, 0, 0, 0, 1, u8::MAX]);
         assert!(split.is_home(3, 0) && !split.is_home(3, 1) && split.is_home(4, 1));
+    }
+
+    /// The same rows with a cost of 9 for the entries of particles 0 and 1 and 1 for the
+    /// others (costs 18, 9, 2, 1 by row, 30 in all): the cut comes after row 0, where half
+    /// the cost lies before it, not after row 1 as by entries.
+    #[test]
+    fn thread_split_balances_costs_when_given() {
+        let offsets = [0, 2, 3, 5, 6, 6, 6];
+        let partners = [1, 3, 2, 4, 3, 4];
+        let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.0);
+        list.offsets = offsets.to_vec();
+        list.partners = partners.to_vec();
+        let cost = |i: usize, _: u32| if i < 2 { 9 } else { 1 };
+        let split = list.parallel_parts(2, false, Some(cost)).split;
+        assert_eq!((split.rows(0), split.rows(1)), (0..1, 1..6));
+        let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
+        assert_eq!(homes, [0, 0, 1, 0, 1, u8::MAX]);
     }
 
     #[test]
