@@ -20,6 +20,8 @@ use super::tangential::history::shear_spring;
 use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot, PairContact};
+use crate::engine::domain::Domain;
+use crate::engine::particles::{Particles, Vec3};
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -36,8 +38,6 @@ const SELECTED_ENTRY_COST: usize = 8;
 /// pass) run the serial loop: the parallel loop's copies of the force columns cost in
 /// proportion to the particles, its gain in proportion to the contacts.
 const PARALLEL_MIN_INTERACTING_PER_PARTICLE: usize = 4;
-use crate::engine::domain::Domain;
-use crate::engine::particles::{Particles, Vec3};
 
 /// Time step and history mode of one force pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
