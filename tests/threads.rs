@@ -20,18 +20,24 @@ const SPARSE: &str = "lattice sc 0.0021 origin 0.25 0.25 0.25";
 /// The deck with the `lattice` filling a cube of side `fill` (m) in a box 0.4 mm larger,
 /// jittered if sparse.
 fn deck(fill: f64, lattice: &str) -> String {
+    deck_of_block(fill, fill, lattice)
+}
+
+/// [`deck`] filling a block `fill` wide in x and y and `height` high (m).
+fn deck_of_block(fill: f64, height: f64, lattice: &str) -> String {
     let jitter = if lattice == SPARSE {
         "displace_atoms  all random 0.0001 0.0001 0.0001 15485863 units box"
     } else {
         ""
     };
     let hi = fill + 0.0004;
+    let top = height + 0.0004;
     format!(
         "
 atom_style      granular
 boundary        f f f
 units           si
-region          domain block -0.0002 {hi} -0.0002 {hi} -0.0002 {hi} units box
+region          domain block -0.0002 {hi} -0.0002 {hi} -0.0002 {top} units box
 create_box      1 domain
 neighbor        0.0004 bin
 neigh_modify    delay 0
@@ -45,7 +51,7 @@ timestep        1e-5
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix wz1 all wall/gran model hertz tangential history primitive type 1 zplane -0.0002
 {lattice}
-region          fill block 0 {fill} 0 {fill} 0 {fill} units box
+region          fill block 0 {fill} 0 {fill} 0 {height} units box
 create_atoms    1 region fill
 {jitter}
 set             group all diameter 0.00200 density 2500
@@ -63,6 +69,13 @@ thermo          50
 run             200
 "
     )
+}
+
+/// `deck` with its `pair_style` line replaced by `pair` and its `fix nve/sphere` line by
+/// `integration`.
+fn deck_with(deck: &str, pair: &str, integration: &str) -> String {
+    deck.replace("pair_style      gran model hertz tangential history", pair)
+        .replace("fix             integr all nve/sphere", integration)
 }
 
 /// Runs `text` as `in.deck` with `threads` rayon threads in a fresh directory; returns the
@@ -84,8 +97,8 @@ fn run(text: &str, threads: &str) -> (tempfile::TempDir, String) {
     (dir, String::from_utf8(out.stdout).unwrap())
 }
 
-fn thermo_lines(fill: f64, lattice: &str, threads: &str) -> Vec<String> {
-    let (_dir, text) = run(&deck(fill, lattice), threads);
+fn thermo_lines(deck: &str, threads: &str) -> Vec<String> {
+    let (_dir, text) = run(deck, threads);
     thermo_of(&text)
 }
 
@@ -124,10 +137,10 @@ fn assert_pairs_in_parallel(lines: &[String]) {
     }
 }
 
-/// Runs the bed with `atoms` particles on one and two threads and compares.
-fn check(fill: f64, lattice: &str, atoms: &str) {
-    let one = thermo_lines(fill, lattice, "1");
-    let two = thermo_lines(fill, lattice, "2");
+/// Runs the bed `deck` with `atoms` particles on one and two threads and compares.
+fn check(deck: &str, atoms: &str) {
+    let one = thermo_lines(deck, "1");
+    let two = thermo_lines(deck, "2");
     assert_eq!(one, two);
     assert_eq!(one[1].split_whitespace().nth(1), Some(atoms));
     assert_pairs_in_parallel(&one);
@@ -140,17 +153,26 @@ fn check(fill: f64, lattice: &str, atoms: &str) {
 
 #[test]
 fn one_and_two_threads_give_bitwise_identical_trajectories() {
-    check(0.0162, DENSE, "864");
+    check(&deck(0.0162, DENSE), "864");
 }
 
 #[test]
 fn one_and_two_threads_agree_with_the_per_particle_loops_parallel() {
-    check(0.0358, DENSE, "8788");
+    check(&deck(0.0358, DENSE), "8788");
 }
 
 #[test]
 fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
-    check(0.0252, SPARSE, "1728");
+    check(&deck(0.0252, SPARSE), "1728");
+}
+
+/// A flat dense bed, 32 x 32 FCC cells wide and 2 high (8192 particles, the per-particle
+/// loops' threshold): its lowest layer, 2 x 32 x 32 = 2048 particles at z = 0.7 mm, touches
+/// the floor (the next layer, 1.4 mm higher, is beyond the skin), enough near particles
+/// for the wall pass's blocks (1024 each, `WALL_BLOCK` in `contact::kernel`).
+#[test]
+fn one_and_two_threads_agree_on_a_wall_pass_in_blocks() {
+    check(&deck_of_block(0.0896, 0.0056, DENSE), "8192");
 }
 
 /// The sparse bed with easo liquid bridges, the lower half of the particles carrying twice
@@ -159,29 +181,25 @@ fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
 /// the number of listed pairs at the end of the run.
 fn wet_dump(threads: &str) -> (String, usize) {
     let fill = 0.0252;
-    let wet = deck(fill, SPARSE)
-        .replace(
-            "pair_style      gran model hertz tangential history",
-            "fix lq1 all property/global minSeparationDistanceRatio scalar 1.01
+    let wet = deck_with(
+        &deck(fill, SPARSE),
+        "fix lq1 all property/global minSeparationDistanceRatio scalar 1.01
 fix lq2 all property/global maxSeparationDistanceRatio scalar 1.1
 fix lq3 all property/global surfaceLiquidContentInitial scalar 0.5
 fix lq4 all property/global surfaceTension scalar 0.072
 fix lq5 all property/global fluidViscosity scalar 0.001
 fix lq6 all property/global contactAngle peratomtype 0.5
 pair_style      gran model hertz tangential history cohesion easo/capillary/viscous",
-        )
-        .replace(
-            "fix             integr all nve/sphere",
-            &format!(
-                "region half block INF INF INF INF INF {} units box
+        &format!(
+            "region half block INF INF INF INF INF {} units box
 set region half property/atom surfaceLiquidContent 1.0
 fix             integr all nve/sphere
 dump d all custom 200 dump.wet id x y z vx vy vz omegax omegay omegaz f_surfaceLiquidContent[0]
 dump_modify d sort id format \"%d{}\"",
-                fill / 2.0,
-                " %.17g".repeat(10)
-            ),
-        );
+            fill / 2.0,
+            " %.17g".repeat(10)
+        ),
+    );
     let (dir, printed) = run(&wet, threads);
     assert_pairs_in_parallel(&thermo_of(&printed));
     let pairs = printed
@@ -211,4 +229,45 @@ fn one_and_two_threads_agree_on_a_wet_bed_whose_bridges_move_liquid() {
         .filter(|&c| c != 0.5 && c != 1.0)
         .count();
     assert!(moved > 0, "no bridge moved liquid:\n{last}");
+}
+
+/// The dense bed of 8788 particles (per-particle loops and pair loop on the threads) with
+/// heat conduction, its lower half at 400 K and the upper at 300 K, dumping each particle's
+/// temperature and heat fluxes at 17 digits.
+fn heat_dump(threads: &str) -> String {
+    let fill = 0.0358;
+    let hot = deck_with(
+        &deck(fill, DENSE),
+        "fix h1 all property/global thermalConductivity peratomtype 1.0
+fix h2 all property/global thermalCapacity peratomtype 800
+pair_style      gran model hertz tangential history",
+        &format!(
+            "fix heat all heat/gran/conduction initial_temperature 300
+region half block INF INF INF INF INF {} units box
+set region half property/atom Temp 400
+fix             integr all nve/sphere
+dump d all custom 100 dump.heat id f_Temp[0] f_heatFlux[0] f_directionalHeatFlux[1] f_directionalHeatFlux[2] f_directionalHeatFlux[3]
+dump_modify d sort id format \"%d{}\"",
+            fill / 2.0,
+            " %.17g".repeat(5)
+        ),
+    );
+    let (dir, printed) = run(&hot, threads);
+    assert_pairs_in_parallel(&thermo_of(&printed));
+    std::fs::read_to_string(dir.path().join("dump.heat")).unwrap()
+}
+
+#[test]
+fn one_and_two_threads_agree_on_heat_conduction() {
+    let one = heat_dump("1");
+    assert_eq!(one, heat_dump("2"));
+    // Heat flowed: some temperature is neither of the initial two.
+    let last = one.rsplit("ITEM: ATOMS").next().unwrap();
+    let warmed = last
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        .filter(|&t| t != 300.0 && t != 400.0)
+        .count();
+    assert!(warmed > 0, "no heat flowed:\n{last}");
 }

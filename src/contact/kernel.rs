@@ -39,6 +39,28 @@ const SELECTED_ENTRY_COST: usize = 8;
 /// proportion to the particles, its gain in proportion to the contacts.
 const PARALLEL_MIN_INTERACTING_PER_PARTICLE: usize = 4;
 
+/// Near particles per block of a wall pass on several threads, at least: a wall with
+/// fewer runs serially (each near particle costs tens of nanoseconds, a block's wake-up
+/// some microseconds).
+const WALL_BLOCK: usize = 1024;
+
+/// The force and torque rows of particles `first..` that a block of a wall pass adds into.
+struct WallSink<'a> {
+    f: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
+    first: usize,
+}
+
+/// Rows per piece when the parallel pair loop copies force columns among its blocks.
+const COPY_ROWS: usize = 4096;
+
+/// `to = from` for rows of force or torque columns, in pieces on the rayon threads.
+fn copy_rows(to: &mut [Vec3], from: &[Vec3]) {
+    to.par_chunks_mut(COPY_ROWS)
+        .zip(from.par_chunks(COPY_ROWS))
+        .for_each(|(to, from)| to.copy_from_slice(from));
+}
+
 /// Time step and history mode of one force pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Step {
@@ -380,11 +402,13 @@ where
         let mut pass = self.cohesion.begin(p);
         let (view, f, torque) = View::split(p);
         let (first, others) = buffers.split_first_mut().expect("one buffer per block");
-        for b in others.iter_mut() {
-            b.forces.clear();
-            b.forces.extend_from_slice(f);
-            b.torques.clear();
-            b.torques.extend_from_slice(torque);
+        // Block t > 0 reads and writes only its home particles' rows of its copies.
+        for (t, b) in others.iter_mut().enumerate() {
+            let span = split.span(t + 1);
+            b.forces.resize(f.len(), Vec3::zeros());
+            b.torques.resize(f.len(), Vec3::zeros());
+            copy_rows(&mut b.forces[span.clone()], &f[span.clone()]);
+            copy_rows(&mut b.torques[span.clone()], &torque[span]);
         }
         // Block 0 adds into the force columns themselves, block t > 0 into its copies.
         first.later.clear();
@@ -426,12 +450,21 @@ where
         }
         let (_, f, torque) = View::split(p);
         for (t, b) in others.iter().enumerate() {
-            for x in 0..f.len() {
-                if split.is_home(x, t + 1) {
-                    f[x] = b.forces[x];
-                    torque[x] = b.torques[x];
-                }
-            }
+            let span = split.span(t + 1);
+            let (bf, bt) = (&b.forces[span.clone()], &b.torques[span.clone()]);
+            f[span.clone()]
+                .par_chunks_mut(COPY_ROWS)
+                .zip(torque[span.clone()].par_chunks_mut(COPY_ROWS))
+                .enumerate()
+                .for_each(|(c, (f, torque))| {
+                    let first = c * COPY_ROWS;
+                    for k in 0..f.len() {
+                        if split.is_home(span.start + first + k, t + 1) {
+                            f[k] = bf[first + k];
+                            torque[k] = bt[first + k];
+                        }
+                    }
+                });
         }
         for b in others.iter() {
             for &(x, df, dt) in &b.later {
@@ -1013,9 +1046,9 @@ where
     /// velocity at the particle and the wall's material type.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    pub fn wall(
+    fn wall(
         &self,
-        p: &Particles,
+        p: &View,
         i: usize,
         wall: &PrimitiveWall,
         gap: f64,
@@ -1055,6 +1088,41 @@ where
             Some(self.touching(&mut c, history, scratch))
         } else {
             self.close(&mut c, history, scratch)
+        }
+    }
+
+    /// The near particles `near` of a primitive wall with their history rows `values`
+    /// (doc 1.4: `gap > wall.cutneighmax` skipped, `gap <= 0` contact, otherwise the
+    /// history zeroed unless a bridge acts across the gap), adding into `sink`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn wall_rows(
+        &self,
+        view: &View,
+        wall: &PrimitiveWall,
+        near: &[usize],
+        values: &mut [f64],
+        sink: &mut WallSink,
+        scratch: &mut C::Scratch,
+        step: Step,
+    ) {
+        let range_gap = self.range_factor - 1.0;
+        let hl = Self::HISTORY_LEN;
+        for (r, &i) in near.iter().enumerate() {
+            let radi = view.radius[i];
+            let (gap, to_wall) = wall.resolve(&view.x[i], radi);
+            if gap > wall.cutneighmax {
+                continue;
+            }
+            let hist = &mut values[r * hl..(r + 1) * hl];
+            if gap <= 0.0 || gap < range_gap * radi {
+                if let Some(acc) = self.wall(view, i, wall, gap, to_wall, hist, scratch, step) {
+                    sink.f[i - sink.first] += acc.fi;
+                    sink.torque[i - sink.first] += acc.ti;
+                }
+            } else {
+                hist.fill(0.0);
+            }
         }
     }
 
@@ -1212,6 +1280,7 @@ where
         history: &mut WallHistory,
         dt: f64,
         update_history: bool,
+        threads: bool,
     ) {
         assert_eq!(
             history.width(),
@@ -1239,26 +1308,61 @@ where
             dt,
             update: update_history,
         };
-        let range_gap = self.range_factor - 1.0;
-        let mut scratch = self.cohesion.begin(p);
+        let mut pass = self.cohesion.begin(p);
         let hl = Self::HISTORY_LEN;
-        for (r, &i) in near.iter().enumerate() {
-            let radi = p.radius[i];
-            let (gap, to_wall) = wall.resolve(&p.x[i], radi);
-            if gap > wall.cutneighmax {
-                continue;
+        let blocks = if threads && !C::PER_PASS_STATE {
+            (near.len() / WALL_BLOCK).clamp(1, rayon::current_num_threads())
+        } else {
+            1
+        };
+        let (view, f, torque) = View::split(p);
+        if blocks == 1 {
+            let mut sink = WallSink {
+                f,
+                torque,
+                first: 0,
+            };
+            self.wall_rows(&view, wall, near, values, &mut sink, &mut pass, step);
+        } else {
+            // Block b takes the near particles near[cut(b)..cut(b + 1)] and the force rows
+            // from its first particle to the next block's: the blocks' particles are
+            // disjoint (near ascends), so each adds only into its own rows, as the serial
+            // loop does, and the ruptures are joined in block order.
+            let cut = |b: usize| b * near.len() / blocks;
+            let mut parts = Vec::with_capacity(blocks);
+            let (mut f, mut torque, mut values) = (f, torque, values);
+            let mut first = 0;
+            for b in 0..blocks {
+                let (lo, hi) = (cut(b), cut(b + 1));
+                let end = if b + 1 == blocks {
+                    first + f.len()
+                } else {
+                    near[hi]
+                };
+                let (fb, fr) = std::mem::take(&mut f).split_at_mut(end - first);
+                let (tb, tr) = std::mem::take(&mut torque).split_at_mut(end - first);
+                let (vb, vr) = std::mem::take(&mut values).split_at_mut((hi - lo) * hl);
+                (f, torque, values) = (fr, tr, vr);
+                let sink = WallSink {
+                    f: fb,
+                    torque: tb,
+                    first,
+                };
+                parts.push((&near[lo..hi], vb, sink, self.cohesion.fork(&pass)));
+                first = end;
             }
-            let hist = &mut values[r * hl..(r + 1) * hl];
-            if gap <= 0.0 || gap < range_gap * radi {
-                if let Some(acc) = self.wall(p, i, wall, gap, to_wall, hist, &mut scratch, step) {
-                    p.f[i] += acc.fi;
-                    p.torque[i] += acc.ti;
-                }
-            } else {
-                hist.fill(0.0);
+            let done: Vec<C::Scratch> = parts
+                .into_par_iter()
+                .map(|(near, values, mut sink, mut scratch)| {
+                    self.wall_rows(&view, wall, near, values, &mut sink, &mut scratch, step);
+                    scratch
+                })
+                .collect();
+            for block in done {
+                self.cohesion.join(&mut pass, block);
             }
         }
-        self.cohesion.end(scratch, p);
+        self.cohesion.end(pass, p);
     }
 
     fn effective_youngs_modulus(&self, itype: u32, jtype: u32) -> Option<f64> {

@@ -141,7 +141,9 @@ pub trait ForceField: Send + Sync {
     /// One primitive wall (LIGGGHTS `FixWallGran::post_force`) for the particles of its
     /// neighbour list `near` (increasing indices, see [`PrimitiveWall::neighbours`]), with
     /// the rules of doc 1.4 (`gap > wall.cutneighmax`: skipped; `gap <= 0`: contact;
-    /// otherwise the history is zeroed).
+    /// otherwise the history is zeroed). With `threads` (see
+    /// [`crate::engine::parallel`]) a wall with many near particles cuts them into blocks
+    /// for the rayon threads; each particle's force is the same either way.
     fn compute_wall(
         &self,
         p: &mut Particles,
@@ -149,6 +151,7 @@ pub trait ForceField: Send + Sync {
         history: &mut WallHistory,
         dt: f64,
         update_history: bool,
+        threads: bool,
     );
 
     /// `Y*[itype][jtype]` (Pa, 1-based types) if the normal model uses it (hertz, hooke,

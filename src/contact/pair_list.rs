@@ -71,6 +71,14 @@ impl Candidates {
         self.offsets.push(self.partners.len());
     }
 
+    /// Appends the rows of `next`, owners after this one's.
+    pub fn append(&mut self, next: Candidates) {
+        let base = self.partners.len();
+        self.offsets
+            .extend(next.offsets[1..].iter().map(|&o| o + base));
+        self.partners.extend(next.partners);
+    }
+
     /// The rows of `n` particles from pairs `(i, j)` (owner first, each unordered pair at
     /// most once), grouped by owner keeping their order.
     pub fn from_pairs(n: usize, pairs: &[(usize, usize)]) -> Self {
@@ -429,8 +437,9 @@ impl PairList {
 }
 
 /// One block's buffers in the parallel force loop: the copies of the force and torque
-/// columns it adds into (blocks after the first), and the contributions it leaves for
-/// after the parallel part (particle, force, torque).
+/// columns it adds into (blocks after the first; only the rows of the block's home
+/// particles, [`ThreadSplit::span`], are copied in and out), and the contributions it
+/// leaves for after the parallel part (particle, force, torque).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct BlockBuffers {
     pub forces: Vec<Vec3>,
@@ -480,6 +489,8 @@ pub(crate) struct ThreadSplit {
     rows: Vec<usize>,
     /// Home thread of each particle (`u8::MAX`: in no entry).
     home: Vec<u8>,
+    /// The particles whose home is thread t lie in `spans[t]` (empty if none).
+    spans: Vec<Range<usize>>,
 }
 
 impl ThreadSplit {
@@ -515,7 +526,14 @@ impl ThreadSplit {
                 }
             }
         }
-        ThreadSplit { rows, home }
+        let mut spans: Vec<Option<Range<usize>>> = vec![None; threads];
+        for (x, &h) in home.iter().enumerate() {
+            if let Some(span) = spans.get_mut(usize::from(h)) {
+                span.get_or_insert(x..x).end = x + 1;
+            }
+        }
+        let spans = spans.into_iter().map(Option::unwrap_or_default).collect();
+        ThreadSplit { rows, home, spans }
     }
 
     /// Number of threads (blocks).
@@ -532,6 +550,11 @@ impl ThreadSplit {
     #[inline(always)]
     pub fn is_home(&self, x: usize, t: usize) -> bool {
         usize::from(self.home[x]) == t
+    }
+
+    /// The particles from the first to the last whose home is block t.
+    pub fn span(&self, t: usize) -> Range<usize> {
+        self.spans[t].clone()
     }
 }
 
@@ -653,6 +676,7 @@ mod tests {
         assert_eq!((split.rows(0), split.rows(1)), (0..2, 2..6));
         let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
         assert_eq!(homes, [0, 0, 0, 0, 1, u8::MAX]);
+        assert_eq!((split.span(0), split.span(1)), (0..4, 4..5));
         assert!(split.is_home(3, 0) && !split.is_home(3, 1) && split.is_home(4, 1));
     }
 

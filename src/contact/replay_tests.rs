@@ -186,7 +186,7 @@ impl Sim {
                 }
                 PostForce::Wall(ff, wall, history) => {
                     history.track(wall.neighbours(&self.p, 1, self.skin));
-                    ff.compute_wall(&mut self.p, wall, history, self.dt, update)
+                    ff.compute_wall(&mut self.p, wall, history, self.dt, update, false)
                 }
             }
         }

@@ -292,7 +292,9 @@ fn stencil_runs(
 
 /// All pairs (i < j by index) whose centres are within `(R_i + R_j) * range + skin`, found
 /// with a cell list; periodic dimensions use the minimum image (the box must be at least
-/// twice the cutoff there, which [`cutoff_fits`] checks).
+/// twice the cutoff there, which [`cutoff_fits`] checks). From `2 BLOCK` particles the rows
+/// are searched in blocks of [`BLOCK`] owners on the rayon threads (a build is
+/// milliseconds of work, worth waking the threads for; the rows are the same).
 pub fn find_pairs(
     p: &Particles,
     domain: &Domain,
@@ -332,75 +334,161 @@ pub fn find_pairs(
         (hi.y - lo.y).max(cutoff) / cells[1] as f64,
         (hi.z - lo.z).max(cutoff) / cells[2] as f64,
     );
-    let cell_of = |x: &Vec3| -> [usize; 3] {
-        let mut c = [0usize; 3];
-        for d in 0..3 {
-            let k = ((x[d] - lo[d]) / size[d]).floor();
-            c[d] = (k.max(0.0) as usize).min(cells[d] - 1);
-        }
-        c
+    let grid = CellGrid::new(p, lo, size, cells);
+    let search = Search {
+        p,
+        domain,
+        settings,
+        range,
+        order: PartnerOrder::new(domain, cutoff),
+        periodic: domain.any_periodic(),
+        excluding: !(settings.exclude_types.is_empty() && settings.exclude_groups.is_empty()),
+        grid,
     };
-    // Counting sort of particles into cells (each cell's members in increasing index order).
-    let total = cells[0] * cells[1] * cells[2];
-    let mut start = vec![0usize; total + 1];
-    let home: Vec<usize> = p.x.iter().map(|x| flat_index(cell_of(x), cells)).collect();
-    for &c in &home {
-        start[c + 1] += 1;
+    if n < 2 * BLOCK || rayon::current_num_threads() < 2 {
+        return search.rows(0..n);
     }
-    for c in 0..total {
-        start[c + 1] += start[c];
-    }
-    let mut fill = start.clone();
-    let mut members = vec![0u32; n];
-    for (i, &c) in home.iter().enumerate() {
-        members[fill[c]] = i as u32;
-        fill[c] += 1;
-    }
-    // The members' positions and radii in cell order: the search reads them as streams.
-    let xs: Vec<Vec3> = members.iter().map(|&j| p.x[j as usize]).collect();
-    let rs: Vec<f64> = members.iter().map(|&j| p.radius[j as usize]).collect();
-    let order = PartnerOrder::new(domain, cutoff);
-    let periodic = domain.any_periodic();
-    let excluding = !(settings.exclude_types.is_empty() && settings.exclude_groups.is_empty());
+    // Blocks of owners on the threads, joined in order: the same rows.
+    let blocks: Vec<Candidates> = (0..n.div_ceil(BLOCK))
+        .into_par_iter()
+        .map(|b| search.rows(b * BLOCK..((b + 1) * BLOCK).min(n)))
+        .collect();
     let mut pairs = Candidates::new();
-    // Nine rows of the stencil, each one range or two.
-    let mut runs = Vec::with_capacity(18);
-    let mut stencil_of = None;
-    let mut mine = Vec::new();
-    for i in 0..n {
-        let ci = cell_of(&p.x[i]);
-        // The stencil of the previous particle's cell serves again (sorted particles come
-        // cell by cell); the row is sorted below, so the order of the runs does not matter.
-        if stencil_of != Some(ci) {
-            stencil_of = Some(ci);
-            runs.clear();
-            stencil_runs(ci, cells, domain, &start, &mut runs);
-        }
-        mine.clear();
-        let (xi, ri) = (p.x[i], p.radius[i]);
-        for run in &runs {
-            for k in run.clone() {
-                let j = members[k] as usize;
-                let mut d = xi - xs[k];
-                if periodic {
-                    d = domain.minimum_image(d);
-                }
-                let reach = (ri + rs[k]) * range + settings.skin;
-                // Every member is tested, the pair kept once, by its lower index.
-                if j > i
-                    && d.norm_squared() <= reach * reach
-                    && !(excluding && settings.excluded(p, i, j))
-                {
-                    let seen = xi - d;
-                    let image = seen != xs[k];
-                    mine.push((order.bin(&seen), image, j));
-                }
-            }
-        }
-        mine.sort_unstable();
-        pairs.push_row(mine.iter().map(|&(_, _, j)| j));
+    for block in blocks {
+        pairs.append(block);
     }
     pairs
+}
+
+/// The particles sorted into the cells of the search (each cell's members in increasing
+/// index order).
+struct CellGrid {
+    lo: Vec3,
+    size: Vec3,
+    cells: [usize; 3],
+    /// Cell c's members are `members[start[c]..start[c + 1]]`.
+    start: Vec<usize>,
+    members: Vec<u32>,
+    /// The members' positions and radii in cell order: the search reads them as streams.
+    xs: Vec<Vec3>,
+    rs: Vec<f64>,
+}
+
+impl CellGrid {
+    /// The particles of `p` in `cells` cells of `size` from `lo` (counting sort).
+    fn new(p: &Particles, lo: Vec3, size: Vec3, cells: [usize; 3]) -> Self {
+        let mut grid = CellGrid {
+            lo,
+            size,
+            cells,
+            start: Vec::new(),
+            members: Vec::new(),
+            xs: Vec::new(),
+            rs: Vec::new(),
+        };
+        let total = cells[0] * cells[1] * cells[2];
+        let mut start = vec![0usize; total + 1];
+        let home: Vec<usize> =
+            p.x.iter()
+                .map(|x| flat_index(grid.cell_of(x), cells))
+                .collect();
+        for &c in &home {
+            start[c + 1] += 1;
+        }
+        for c in 0..total {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut members = vec![0u32; p.len()];
+        for (i, &c) in home.iter().enumerate() {
+            members[fill[c]] = i as u32;
+            fill[c] += 1;
+        }
+        grid.xs = members.iter().map(|&j| p.x[j as usize]).collect();
+        grid.rs = members.iter().map(|&j| p.radius[j as usize]).collect();
+        grid.start = start;
+        grid.members = members;
+        grid
+    }
+
+    /// The cell of position `x` (clamped to the grid).
+    fn cell_of(&self, x: &Vec3) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for d in 0..3 {
+            let k = ((x[d] - self.lo[d]) / self.size[d]).floor();
+            c[d] = (k.max(0.0) as usize).min(self.cells[d] - 1);
+        }
+        c
+    }
+}
+
+/// One neighbour search: the grid and what decides a pair.
+struct Search<'a> {
+    p: &'a Particles,
+    domain: &'a Domain,
+    settings: &'a NeighborSettings,
+    range: f64,
+    order: PartnerOrder,
+    periodic: bool,
+    excluding: bool,
+    grid: CellGrid,
+}
+
+impl Search<'_> {
+    /// The rows of the owners `owners`, in order.
+    fn rows(&self, owners: Range<usize>) -> Candidates {
+        let Search {
+            p,
+            domain,
+            settings,
+            range,
+            ref order,
+            periodic,
+            excluding,
+            ref grid,
+        } = *self;
+        let (members, xs, rs) = (&grid.members[..], &grid.xs[..], &grid.rs[..]);
+        let mut pairs = Candidates::new();
+        // Nine rows of the stencil, each one range or two.
+        let mut runs = Vec::with_capacity(18);
+        let mut stencil_of = None;
+        let mut mine = Vec::new();
+        for i in owners {
+            let ci = grid.cell_of(&p.x[i]);
+            // The stencil of the previous particle's cell serves again (sorted particles
+            // come cell by cell); the row is sorted below, so the order of the runs does
+            // not matter.
+            if stencil_of != Some(ci) {
+                stencil_of = Some(ci);
+                runs.clear();
+                stencil_runs(ci, grid.cells, domain, &grid.start, &mut runs);
+            }
+            mine.clear();
+            let (xi, ri) = (p.x[i], p.radius[i]);
+            for run in &runs {
+                for k in run.clone() {
+                    let j = members[k] as usize;
+                    let mut d = xi - xs[k];
+                    if periodic {
+                        d = domain.minimum_image(d);
+                    }
+                    let reach = (ri + rs[k]) * range + settings.skin;
+                    // Every member is tested, the pair kept once, by its lower index.
+                    if j > i
+                        && d.norm_squared() <= reach * reach
+                        && !(excluding && settings.excluded(p, i, j))
+                    {
+                        let seen = xi - d;
+                        let image = seen != xs[k];
+                        mine.push((order.bin(&seen), image, j));
+                    }
+                }
+            }
+            mine.sort_unstable();
+            pairs.push_row(mine.iter().map(|&(_, _, j)| j));
+        }
+        pairs
+    }
 }
 
 /// LIGGGHTS's neighbour bins (neighbor.cpp `setup_bins`, `coord2bin`): `n_d = floor(L_d /
@@ -548,6 +636,27 @@ mod tests {
         (*state >> 11) as f64 / (1u64 << 53) as f64
     }
 
+    /// `n` particles scattered uniformly in the unit cube (seed `state`), particle k of
+    /// radius `radius(k)`.
+    fn scattered(n: usize, mut state: u64, radius: impl Fn(usize) -> f64) -> Particles {
+        let mut p = Particles::default();
+        for k in 0..n {
+            let x = Vec3::new(
+                uniform(&mut state),
+                uniform(&mut state),
+                uniform(&mut state),
+            );
+            p.push(NewParticle {
+                id: 0,
+                kind: 1,
+                x,
+                radius: radius(k),
+                density: 1.0,
+            });
+        }
+        p
+    }
+
     fn brute_force(p: &Particles, domain: &Domain, skin: f64) -> Vec<(usize, usize)> {
         let mut pairs = Vec::new();
         for i in 0..p.len() {
@@ -571,23 +680,13 @@ mod tests {
                 Boundary::Fixed
             };
             let domain = Domain::new(Vec3::zeros(), Vec3::repeat(1.0), [[b; 2]; 3]);
-            let mut p = Particles::default();
-            let mut state = 0x9e3779b97f4a7c15u64;
-            for k in 0..600 {
-                let radius = if k % 50 == 0 { 0.04 } else { 0.002 };
-                let x = Vec3::new(
-                    uniform(&mut state),
-                    uniform(&mut state),
-                    uniform(&mut state),
-                );
-                p.push(NewParticle {
-                    id: 0,
-                    kind: 1,
-                    x,
-                    radius,
-                    density: 1.0,
-                });
-            }
+            let p = scattered(600, 0x9e3779b97f4a7c15, |k| {
+                if k % 50 == 0 {
+                    0.04
+                } else {
+                    0.002
+                }
+            });
             let settings = NeighborSettings {
                 skin: 0.01,
                 ..NeighborSettings::default()
@@ -604,5 +703,28 @@ mod tests {
                 "periodic = {periodic}"
             );
         }
+    }
+
+    /// From `2 BLOCK` particles the search runs in blocks on the threads: the rows, their
+    /// order included, are those of one thread, and exactly the brute-force pairs.
+    #[test]
+    fn the_search_in_blocks_gives_the_rows_of_one_thread() {
+        let domain = Domain::new(Vec3::zeros(), Vec3::repeat(1.0), [[Boundary::Fixed; 2]; 3]);
+        let p = scattered(3 * BLOCK, 0x2545f4914f6cdd1d, |_| 0.01);
+        let settings = NeighborSettings {
+            skin: 0.005,
+            ..NeighborSettings::default()
+        };
+        let on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+            pool.unwrap()
+                .install(|| find_pairs(&p, &domain, &settings, 1.0))
+        };
+        let (one, two) = (on(1), on(2));
+        assert_eq!(one, two);
+        let mut found: Vec<(usize, usize)> = two.pairs().collect();
+        assert!(found.len() > 1000, "only {} pairs", found.len());
+        found.sort_unstable();
+        assert_eq!(found, brute_force(&p, &domain, 0.005));
     }
 }

@@ -117,6 +117,7 @@ impl Fix for WallGran {
             &mut self.history,
             ctx.dt,
             !ctx.setup,
+            ctx.particle_threads(),
         );
         if let Some(heat) = &self.heat {
             heat.exchange(ctx.particles, &self.spec.wall, self.group_bit);

@@ -32,11 +32,13 @@ use crate::contact::pair_list::PairList;
 use crate::contact::wall::ContactArea;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
+use crate::engine::domain::Domain;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::global_properties::{GlobalProperty, GlobalValue};
 use crate::engine::particles::{Particles, Vec3};
 use crate::engine::Simulation;
 use crate::fixes::FixHeader;
+use rayon::prelude::*;
 
 /// The expected form.
 pub const USAGE: &str = "fix ID group heat/gran/conduction initial_temperature T0 [contact_area overlap|projection|constant A] [area_correction yes|no] [store_contact_data yes|no]";
@@ -65,6 +67,21 @@ pub struct HeatGran {
     ntypes: usize,
     /// The touching pairs of the step's conduction pass (reused from step to step).
     touching: Vec<(u32, u32)>,
+    /// Their flows, when computed on the rayon threads ahead of the sums (reused).
+    flows: Vec<PairFlow>,
+}
+
+/// Pairs per piece of the conduction pass's flows on the rayon threads.
+const FLOW_PIECE: usize = 4096;
+
+/// What one touching pair (i, j) adds in the conduction pass: `Q` to `heatFlux_i` and `-Q`
+/// to `heatFlux_j` (W), `Q (x_i - x_j) / 2` to both `directionalHeatFlux` (W m), its
+/// contact area to both areas (m²).
+#[derive(Clone, Copy, Debug, Default)]
+struct PairFlow {
+    q: f64,
+    half: [f64; 3],
+    area: f64,
 }
 
 /// `heat/gran/conduction`.
@@ -176,6 +193,7 @@ fn new(
         overlap_ratio: Vec::new(),
         ntypes: 0,
         touching: Vec::new(),
+        flows: Vec::new(),
     }))
 }
 
@@ -256,6 +274,21 @@ impl HeatGran {
         ((c.temp[j] - c.temp[i]) * hc, area)
     }
 
+    /// What the touching pair (i, j) adds in the conduction pass (listed as touching by
+    /// this step's pair pass, so the test of [`Self::pair_flow`] holds).
+    #[inline(always)]
+    fn flow(&self, domain: &Domain, c: &Columns, i: usize, j: usize) -> PairFlow {
+        let del = pair_delta(domain, &c.x[i], &c.x[j]);
+        let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
+        debug_assert!(rsq < (c.radius[i] + c.radius[j]).powi(2));
+        let (q, area) = self.touching_flow(c, i, j, rsq);
+        PairFlow {
+            q,
+            half: [del.x, del.y, del.z].map(|x| 0.5 * (q * x)),
+            area,
+        }
+    }
+
     /// The touching pairs of the list in which one particle is in the group, in list order,
     /// into the front of `self.touching`, as the step's pair force pass recorded them (the
     /// same test as [`Self::pair_flow`]); returns their number. The buffer only grows: it
@@ -300,6 +333,7 @@ impl HeatGran {
     /// The conduction pass over the pair list (step 2 of the module documentation).
     fn conduct(&mut self, ctx: &mut StepContext) {
         let Some(pairs) = ctx.pairs else { return };
+        let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
         let mut flux = p.properties.take(HEAT_FLUX);
         let mut directional = p.properties.take(DIRECTIONAL_HEAT_FLUX);
@@ -320,25 +354,29 @@ impl HeatGran {
         let into = &mut flux[..n];
         let (per_particle, _) = directional.as_chunks_mut::<3>();
         let directed = &mut per_particle[..n];
-        for &(i, j) in &self.touching[..found] {
-            let (i, j) = (i as usize, j as usize);
-            let del = pair_delta(ctx.domain, &c.x[i], &c.x[j]);
-            // Listed as touching by this step's pair pass: the test of `pair_flow` holds.
-            let rsq = del.x * del.x + del.y * del.y + del.z * del.z;
-            debug_assert!(rsq < (c.radius[i] + c.radius[j]).powi(2));
-            let (q, area) = self.touching_flow(&c, i, j, rsq);
-            into[i] += q;
-            into[j] -= q;
-            for (d, x) in [del.x, del.y, del.z].into_iter().enumerate() {
-                let half = 0.5 * (q * x);
-                directed[i][d] += half;
-                directed[j][d] += half;
+        let touching = &self.touching[..found];
+        if threads {
+            // The flows on the threads, then their sums in list order as below.
+            let mut flows = std::mem::take(&mut self.flows);
+            if flows.len() < found {
+                flows.resize(found, PairFlow::default());
             }
-            if let Some((areas, counts)) = contact.as_mut() {
-                areas[i] += area;
-                counts[i] += 1.0;
-                areas[j] += area;
-                counts[j] += 1.0;
+            flows[..found]
+                .par_chunks_mut(FLOW_PIECE)
+                .zip(touching.par_chunks(FLOW_PIECE))
+                .for_each(|(flows, pairs)| {
+                    for (flow, &(i, j)) in flows.iter_mut().zip(pairs) {
+                        *flow = self.flow(ctx.domain, &c, i as usize, j as usize);
+                    }
+                });
+            for (&pair, flow) in touching.iter().zip(&flows) {
+                add_flow(into, directed, &mut contact, pair, flow);
+            }
+            self.flows = flows;
+        } else {
+            for &(i, j) in touching {
+                let flow = self.flow(ctx.domain, &c, i as usize, j as usize);
+                add_flow(into, directed, &mut contact, (i, j), &flow);
             }
         }
         p.properties.put(HEAT_FLUX, flux);
@@ -352,6 +390,31 @@ impl HeatGran {
             p.properties.put(CONTACT_AREA, areas);
             p.properties.put(CONTACT_COUNT, counts);
         }
+    }
+}
+
+/// Adds the flow of the pair (i, j) to the heat fluxes `into`, the directional fluxes
+/// `directed` and, if stored, the contact areas and counts.
+#[inline(always)]
+fn add_flow(
+    into: &mut [f64],
+    directed: &mut [[f64; 3]],
+    contact: &mut Option<(Vec<f64>, Vec<f64>)>,
+    (i, j): (u32, u32),
+    flow: &PairFlow,
+) {
+    let (i, j) = (i as usize, j as usize);
+    into[i] += flow.q;
+    into[j] -= flow.q;
+    for (d, &half) in flow.half.iter().enumerate() {
+        directed[i][d] += half;
+        directed[j][d] += half;
+    }
+    if let Some((areas, counts)) = contact.as_mut() {
+        areas[i] += flow.area;
+        counts[i] += 1.0;
+        areas[j] += flow.area;
+        counts[j] += 1.0;
     }
 }
 
