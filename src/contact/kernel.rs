@@ -1093,7 +1093,7 @@ where
 
     /// The near particles `near` of a primitive wall with their history rows `values`
     /// (doc 1.4: `gap > wall.cutneighmax` skipped, `gap <= 0` contact, otherwise the
-    /// history zeroed unless a bridge acts across the gap), adding into `sink`.
+    /// history zeroed beyond the cohesion range), adding into `sink`.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn wall_rows(
