@@ -1,7 +1,8 @@
 //! The separations of candidate pairs: the minimum-image difference LIGGGHTS computes, one
-//! pair's [`Geometry`], and the blocks of geometries the pair loop computes together
-//! (`ChunkGeometry`).
+//! pair's [`Geometry`], four pairs' (`PackedGeometry`), and the blocks of geometries the
+//! pair loop computes together (`ChunkGeometry`).
 
+use super::real::{per_lane, Real, F4, LANES};
 use crate::engine::domain::Domain;
 use crate::engine::particles::Vec3;
 use std::ops::Range;
@@ -64,6 +65,56 @@ impl Geometry {
     }
 }
 
+/// The [`Geometry`] of [`LANES`] pairs, one per lane, each lane bitwise that of
+/// [`Geometry::new`] for the pair's [`pair_delta`].
+#[derive(Clone, Copy)]
+pub(super) struct PackedGeometry {
+    /// `d = x_i - x_j` (m), by component.
+    pub(super) d: [F4; 3],
+    /// `|d|²` (m²).
+    pub(super) rsq: F4,
+    /// `|d|` (m).
+    pub(super) r: F4,
+    /// `1 / |d|` (1/m).
+    pub(super) rinv: F4,
+}
+
+impl PackedGeometry {
+    /// The geometries of the pairs `(is[l], js[l])`: the differences four at a time
+    /// in a box without periodic dimensions, pair by pair ([`pair_delta`]) otherwise.
+    #[inline(always)]
+    pub(super) fn of(
+        domain: &Domain,
+        x: &[Vec3],
+        is: &[usize; LANES],
+        js: &[usize; LANES],
+    ) -> Self {
+        let d = if domain.any_periodic() {
+            let d = per_lane(|l| pair_delta(domain, &x[is[l]], &x[js[l]]));
+            [
+                F4::from_fn(|l| d[l].x),
+                F4::from_fn(|l| d[l].y),
+                F4::from_fn(|l| d[l].z),
+            ]
+        } else {
+            let at = |k: usize, xs: &[usize; LANES]| F4::from_fn(|l| x[xs[l]][k]);
+            [
+                at(0, is) - at(0, js),
+                at(1, is) - at(1, js),
+                at(2, is) - at(2, js),
+            ]
+        };
+        let rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        let r = rsq.sqrt();
+        PackedGeometry {
+            d,
+            rsq,
+            r,
+            rinv: F4::splat(1.0) / r,
+        }
+    }
+}
+
 /// Entries of the pair loop's selecting form (`Kernel::entries_selected`) whose
 /// [`Geometry`] is computed together: the selection runs over the list's entries in blocks
 /// of this many, whatever rows they belong to.
@@ -117,6 +168,18 @@ impl<const W: usize> ChunkGeometry<W> {
     #[inline(always)]
     pub(super) fn selection(&self) -> Range<usize> {
         0..self.selected.min(W)
+    }
+
+    /// The geometries of selected pairs `first..first + LANES`, one per lane.
+    #[inline(always)]
+    pub(super) fn packed(&self, first: usize) -> PackedGeometry {
+        let lanes = |column: &[f64; W]| F4::from_fn(|l| column[first + l]);
+        PackedGeometry {
+            d: [lanes(&self.dx), lanes(&self.dy), lanes(&self.dz)],
+            rsq: lanes(&self.rsq),
+            r: lanes(&self.r),
+            rinv: lanes(&self.rinv),
+        }
     }
 
     /// The candidates `reset_k[..resets]` within range but not selected, bounded by `W`.

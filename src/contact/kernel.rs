@@ -7,7 +7,9 @@
 //! the contact loop has no dynamic dispatch.
 
 use super::cohesion::CohesionModel;
-use super::geometry::{pair_delta, ChunkGeometry, Geometry, ENTRY_CHUNK, ROW_CHUNK};
+use super::geometry::{
+    pair_delta, ChunkGeometry, Geometry, PackedGeometry, ENTRY_CHUNK, ROW_CHUNK,
+};
 use super::materials::PairTable;
 use super::normal::{damped_spring, Hertz, NormalModel};
 use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
@@ -245,39 +247,26 @@ struct Packed<'a> {
     uniform: Option<[F4; 4]>,
 }
 
-/// What [`Kernel::packed`] gives for its four contacts: whether each touches, the force
-/// and torque increments on i and j of those that do (components by lane), and their new
-/// shear displacements (m), which the caller stores when updating histories.
+/// What [`Kernel::packed`] gives for its four contacts: whether each touches and the force
+/// and torque increments on i and j of those that do (components by lane).
 struct PackedOut {
     touch: [bool; LANES],
     fi: [[f64; LANES]; 3],
     ti: [[f64; LANES]; 3],
     fj: [[f64; LANES]; 3],
     tj: [[f64; LANES]; 3],
-    u: [[f64; LANES]; 3],
 }
 
 impl PackedOut {
     /// Lane l, entry e of the list: records whether it touches (if recorded) and, if it
-    /// does, stores its shear displacement when updating histories and gives its forces.
+    /// does, gives its forces.
     #[inline(always)]
-    fn lane(
-        &self,
-        l: usize,
-        e: usize,
-        history: &mut [f64],
-        touching: Option<&mut [bool]>,
-        update: bool,
-    ) -> Option<Forces> {
+    fn lane(&self, l: usize, e: usize, touching: Option<&mut [bool]>) -> Option<Forces> {
         if let Some(t) = touching {
             t[e] = self.touch[l];
         }
         if !self.touch[l] {
             return None;
-        }
-        if update {
-            let u = [self.u[0][l], self.u[1][l], self.u[2][l]];
-            history[e * 3..e * 3 + 3].copy_from_slice(&u);
         }
         let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
         Some(Forces {
@@ -390,7 +379,7 @@ where
                 },
             split,
             buffers,
-        } = pairs.parallel_parts(threads, select, cost);
+        } = pairs.parallel_parts(threads, self.wants_owners(select), cost);
         let lists = RowLists {
             offsets,
             partners,
@@ -506,6 +495,12 @@ where
             self.entries_selected(
                 view, domain, owners, partners, entries, state, scratch, step, sink,
             )
+        } else if let Some(models) = self.packed_models() {
+            let entries = offsets[rows.start]..offsets[rows.end];
+            let owners = owners.expect("entry owners are made for the packed path");
+            self.entries_across_rows(
+                models, view, domain, owners, partners, entries, state, scratch, step, sink,
+            )
         } else {
             self.rows_all(
                 view, domain, offsets, partners, rows, state, scratch, step, sink,
@@ -514,8 +509,7 @@ where
     }
 
     /// Every entry of the rows `rows`, each row in chunks of [`ROW_CHUNK`] partners whose
-    /// [`Geometry`] is computed first; groups of [`LANES`] partners go through the packed
-    /// path when the combination has one ([`Kernel::packed_models`]).
+    /// [`Geometry`] is computed first (a combination without a packed path).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn rows_all(
@@ -538,7 +532,6 @@ where
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::<ROW_CHUNK>::default();
-        let packed = self.packed_models();
         let mut entry = 0;
         let mut interacting = 0;
         for i in rows {
@@ -561,37 +554,7 @@ where
                     |k| (i, chunk[k] as usize),
                     None::<fn(usize) -> bool>,
                 );
-                let mut first = 0;
-                if let Some(models) = packed {
-                    // Whole groups of LANES partners at once, the rest below.
-                    while first + LANES <= chunk.len() {
-                        let lanes = LanePairs {
-                            is: [i; LANES],
-                            js: per_lane(|l| chunk[first + l] as usize),
-                            es: per_lane(|l| entry + first + l),
-                        };
-                        let out = self.packed::<true, ROW_CHUNK>(
-                            models, view, &lanes, &geometry, first, history, step,
-                        );
-                        for l in 0..LANES {
-                            let e = lanes.es[l];
-                            let t = touching.as_deref_mut();
-                            let Some(acc) = out.lane(l, e, history, t, step.update) else {
-                                continue;
-                            };
-                            interacting += 1;
-                            if owned {
-                                fi += acc.fi;
-                                ti += acc.ti;
-                            } else {
-                                sink.later.push((i, acc.fi, acc.ti));
-                            }
-                            sink.add(lanes.js[l], acc.fj, acc.tj);
-                        }
-                        first += LANES;
-                    }
-                }
-                for (s, &j) in chunk.iter().enumerate().skip(first) {
+                for (s, &j) in chunk.iter().enumerate() {
                     let j = j as usize;
                     let g = geometry.get(s);
                     let e = entry + s;
@@ -616,6 +579,79 @@ where
             }
             if owned {
                 sink.set(i, fi, ti);
+            }
+        }
+        interacting
+    }
+
+    /// The entries `entries` of the list in order (`owners` and `partners` give each
+    /// entry's pair, `state` their histories from the first), for a combination with a
+    /// packed path (`models`): in groups of [`LANES`] consecutive entries whatever rows they
+    /// belong to, their [`PackedGeometry`] and contacts four at a time
+    /// ([`Kernel::packed`]), the last `len % LANES` entries of the block one by one
+    /// ([`Kernel::pair`]). Packing across rows leaves no row a scalar
+    /// tail (a dense bed's rows hold about six partners, so a third of its contacts went
+    /// through the scalar path, each costing 2.3 times the instructions of a packed one).
+    /// Every contribution is added in place (or kept for later) in entry order, the
+    /// owner's too: every particle gets the same additions in the same order as in a loop
+    /// over the rows that holds the owner's sums in registers. Returns the number of
+    /// entries that produced forces.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn entries_across_rows(
+        &self,
+        models: Packed,
+        view: &View,
+        domain: &Domain,
+        owners: &[u32],
+        partners: &[u32],
+        entries: Range<usize>,
+        state: EntryState,
+        scratch: &mut C::Scratch,
+        step: Step,
+        sink: &mut Sink,
+    ) -> usize {
+        let EntryState {
+            history,
+            mut touching,
+        } = state;
+        let owners = &owners[entries.clone()];
+        let partners = &partners[entries];
+        let owner = |e: usize| owners[e] as usize;
+        let mut interacting = 0;
+        let groups = partners.len() / LANES;
+        for g in 0..groups {
+            let first = g * LANES;
+            let lanes = LanePairs {
+                is: per_lane(|l| owner(first + l)),
+                js: per_lane(|l| partners[first + l] as usize),
+                es: per_lane(|l| first + l),
+            };
+            let geometry = PackedGeometry::of(domain, view.x, &lanes.is, &lanes.js);
+            let out = self.packed::<true>(models, view, &lanes, &geometry, history, step);
+            for l in 0..LANES {
+                let t = touching.as_deref_mut();
+                let Some(acc) = out.lane(l, lanes.es[l], t) else {
+                    continue;
+                };
+                interacting += 1;
+                sink.add(lanes.is[l], acc.fi, acc.ti);
+                sink.add(lanes.js[l], acc.fj, acc.tj);
+            }
+        }
+        for e in groups * LANES..partners.len() {
+            let (i, j) = (owner(e), partners[e] as usize);
+            let g = Geometry::new(pair_delta(domain, &view.x[i], &view.x[j]));
+            if let Some(t) = touching.as_deref_mut() {
+                // The contact test of `pair` (doc 1.4).
+                let radsum = view.radius[i] + view.radius[j];
+                t[e] = g.rsq < radsum * radsum;
+            }
+            let hist = &mut history[e * 3..(e + 1) * 3];
+            if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+                interacting += 1;
+                sink.add(i, acc.fi, acc.ti);
+                sink.add(j, acc.fj, acc.tj);
             }
         }
         interacting
@@ -693,12 +729,11 @@ where
                         js: per_lane(|l| js[geometry.k[first + l]] as usize),
                         es: per_lane(|l| base + geometry.k[first + l]),
                     };
-                    let out = self.packed::<false, ENTRY_CHUNK>(
-                        models, view, &lanes, &geometry, first, history, step,
-                    );
+                    let g = geometry.packed(first);
+                    let out = self.packed::<false>(models, view, &lanes, &g, history, step);
                     for l in 0..LANES {
                         let t = touching.as_deref_mut();
-                        if let Some(acc) = out.lane(l, lanes.es[l], history, t, step.update) {
+                        if let Some(acc) = out.lane(l, lanes.es[l], t) {
                             interacting += 1;
                             sink.add(lanes.is[l], acc.fi, acc.ti);
                             sink.add(lanes.js[l], acc.fj, acc.tj);
@@ -750,23 +785,23 @@ where
 
     /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
     /// [`Kernel::packed_models`] accepts: the pairs `lanes`, whose geometries are the pairs
-    /// `first..` of `geometry`; with `ONE_OWNER`, the lanes share their owner and their
-    /// entries are consecutive (a row's partners). The same formulas as the scalar models' ([`surface::pair_motion`],
+    /// `first..` of `geometry`; with `CONSECUTIVE`, the lanes' entries are consecutive
+    /// (one bounds check for their histories). The same formulas as the scalar models' ([`surface::pair_motion`],
     /// [`Hertz::coefficients`], [`damped_spring`], [`shear_spring`]), then the sums of
     /// [`Forces::add_normal`] and [`Forces::add_tangential`] from zero, for four
     /// contacts per instruction: each lane's results are bitwise the scalar path's.
-    /// Returns which lanes touch and their forces; a lane that does not touch keeps its
-    /// history (as the scalar path leaves a pair apart).
+    /// Stores the touching lanes' new shear displacements when updating histories (a lane
+    /// that does not touch keeps its history, as the scalar path leaves a pair apart) and
+    /// returns which lanes touch and their forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn packed<const ONE_OWNER: bool, const W: usize>(
+    fn packed<const CONSECUTIVE: bool>(
         &self,
         packed: Packed,
         p: &View,
         lanes: &LanePairs,
-        geometry: &ChunkGeometry<W>,
-        first: usize,
-        history: &[f64],
+        geometry: &PackedGeometry,
+        history: &mut [f64],
         step: Step,
     ) -> PackedOut {
         let LanePairs { is, js, es } = lanes;
@@ -778,35 +813,9 @@ where
                 F4::from_fn(|l| column[xs[l]].z),
             ]
         };
-        // One owner: its values in every lane.
-        let own_at = |column: &[f64]| {
-            if ONE_OWNER {
-                F4::splat(column[is[0]])
-            } else {
-                at(column, is)
-            }
-        };
-        let own_xyz = |column: &[Vec3]| {
-            if ONE_OWNER {
-                let v = column[is[0]];
-                [F4::splat(v.x), F4::splat(v.y), F4::splat(v.z)]
-            } else {
-                xyz(column, is)
-            }
-        };
-        let chunk = |column: &[f64; W]| F4::from_fn(|l| column[first + l]);
-        let (radi, mi) = (own_at(p.radius), own_at(p.mass));
+        let (radi, mi) = (at(p.radius, is), at(p.mass, is));
         let (radj, mj) = (at(p.radius, js), at(p.mass, js));
-        let d = [
-            chunk(&geometry.dx),
-            chunk(&geometry.dy),
-            chunk(&geometry.dz),
-        ];
-        let (rsq, r, rinv) = (
-            chunk(&geometry.rsq),
-            chunk(&geometry.r),
-            chunk(&geometry.rinv),
-        );
+        let PackedGeometry { d, rsq, r, rinv } = *geometry;
         let radsum = radi + radj;
         let touch = rsq.lt(radsum * radsum);
         let reff = radi * radj / (radi + radj);
@@ -824,9 +833,9 @@ where
             radi,
             radj,
             radsum,
-            own_xyz(p.v),
+            xyz(p.v, is),
             xyz(p.v, js),
-            own_xyz(p.omega),
+            xyz(p.omega, is),
             xyz(p.omega, js),
         );
         let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
@@ -837,7 +846,7 @@ where
         let hertz = packed.hertz;
         let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
         let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
-        let u = if ONE_OWNER {
+        let u0 = if CONSECUTIVE {
             // Consecutive entries: one bounds check.
             let e0 = es[0];
             let h =
@@ -847,7 +856,7 @@ where
             per_component(|c| F4::from_fn(|l| history[es[l] * 3 + c]))
         };
         let (ft, u) = shear_spring(
-            u,
+            u0,
             motion.en,
             motion.vtr,
             k.kt,
@@ -871,13 +880,34 @@ where
         let ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
         let tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
         let lanes = |v: &[F4; 3]| per_component(|c| v[c].lanes());
+        let touching = touch.lanes();
+        if step.update {
+            // The touching lanes' new shear displacements; the others keep theirs.
+            let u = lanes(&per_component(|c| F4::select(touch, u[c], u0[c])));
+            if CONSECUTIVE {
+                let e0 = es[0];
+                let h = <&mut [f64; 3 * LANES]>::try_from(&mut history[e0 * 3..(e0 + LANES) * 3])
+                    .expect("entries");
+                for l in 0..LANES {
+                    for c in 0..3 {
+                        h[3 * l + c] = u[c][l];
+                    }
+                }
+            } else {
+                for l in 0..LANES {
+                    if touching[l] {
+                        history[es[l] * 3..es[l] * 3 + 3]
+                            .copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
+                    }
+                }
+            }
+        }
         PackedOut {
-            touch: touch.lanes(),
+            touch: touching,
             fi: lanes(&fi),
             ti: lanes(&ti),
             fj: lanes(&fj),
             tj: lanes(&tj),
-            u: lanes(&u),
         }
     }
 
@@ -891,6 +921,12 @@ where
     /// (settle, N = 10 000, 3000 steps: loop time 1.44 s -> 1.09 s).
     fn selects(pairs: &PairList) -> bool {
         4 * pairs.interacting() < 3 * pairs.len()
+    }
+
+    /// Whether a force pass needs each entry's owner ([`PairList::entry_owners`], made once
+    /// per rebuild): a selecting pass, and the packed path's groups across rows.
+    fn wants_owners(&self, select: bool) -> bool {
+        select || self.packed_models().is_some()
     }
 
     #[inline(always)]
@@ -1203,7 +1239,7 @@ where
             history,
             history_len,
             touching,
-        } = pairs.parts_mut(select);
+        } = pairs.parts_mut(self.wants_owners(select));
         assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
         let mut later = Vec::new();

@@ -505,16 +505,17 @@ fn missing_properties_are_named() {
     assert_eq!(ok.stress_strain_exponent(), 1.5);
 }
 
-/// The pair loop's two ways through the list (row by row over all partners, or first the
-/// selection of those in range in blocks of 64 entries whatever their rows, see
+/// The pair loop's two ways through the list (every entry in groups of four whatever
+/// their rows, or first the selection of those in range in blocks of 64 entries, see
 /// `Kernel::selects`), each taking the hertz + tangential history contacts four at a time
 /// where it can, give bitwise the same forces, torques, histories and touching record:
-/// five particles against 18 partners each (90 entries), every second one touching, the
+/// five particles against 19 partners each (95 entries), every second one touching, the
 /// others apart but listed, all moving so that the shear histories grow, over three
-/// passes. The row loop evaluates partners 0-15 of a row packed and partner 16 alone; the
-/// selecting loop packs partner 16 of the first four rows and evaluates the last touching
-/// pair alone, so packed and scalar contacts are compared both ways (and the second block
-/// of 64 entries starts inside a row).
+/// passes. The loop over all entries packs entries 0-91 (groups across rows) and
+/// evaluates the last three alone, two of them touching; the selecting loop packs those
+/// two (its second block, entries 64-94, selects 16 touching pairs) and evaluates the
+/// last two touching pairs of its first block alone (34 selected), so packed and scalar
+/// contacts are compared both ways (and the second block starts inside a row).
 #[test]
 fn selecting_and_row_loops_agree_bitwise() {
     assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
@@ -538,7 +539,7 @@ fn loops_agree_with_types_frozen_partners_and_sliding() {
     assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
 }
 
-/// The check of the two loops: partner `k` (0..18) of each centre has type
+/// The check of the two loops: partner `k` (0..19) of each centre has type
 /// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre)
 /// and is frozen if `frozen(k)`.
 fn assert_pair_loops_agree(
@@ -549,7 +550,7 @@ fn assert_pair_loops_agree(
 ) {
     const FROZEN: u32 = 1 << 3;
     const CENTRES: usize = 5;
-    const PARTNERS: usize = 18;
+    const PARTNERS: usize = 19;
     let mut ff = build(
         &model("model hertz tangential history"),
         props,

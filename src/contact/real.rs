@@ -244,10 +244,19 @@ impl Real for F4 {
         F4(mask.0.blend(a.0, b.0))
     }
 
+    /// Only the side every lane takes when they agree (a branch: a dense bed's contacts
+    /// all stick, and the sliding side's square root and divisions then leave the
+    /// contacts' chain of dependent operations); both sides and a select otherwise.
     #[inline(always)]
     fn select3(mask: Mask4, a: impl FnOnce() -> [F4; 3], b: impl FnOnce() -> [F4; 3]) -> [F4; 3] {
-        let (a, b) = (a(), b());
-        per_component(|c| F4::select(mask, a[c], b[c]))
+        match mask.0.move_mask() {
+            0 => b(),
+            0b1111 => a(),
+            _ => {
+                let (a, b) = (a(), b());
+                per_component(|c| F4::select(mask, a[c], b[c]))
+            }
+        }
     }
 }
 
@@ -281,5 +290,27 @@ mod tests {
         assert_eq!(bits(F4::select(m, a, b)), bits(picked));
         let both = m & Mask4::from_fn(|l| l < 2);
         assert_eq!(both.lanes(), [true, false, false, false]);
+    }
+
+    /// `select3` gives each lane its side, whether the lanes agree or not.
+    #[test]
+    fn select3_gives_each_lane_its_side() {
+        let a = || per_component(|c| F4::from_fn(|l| (10 * c + l) as f64));
+        let b = || per_component(|c| F4::from_fn(|l| -((10 * c + l) as f64)));
+        for bits in 0..16u32 {
+            let mask = Mask4::from_fn(|l| bits & (1 << l) != 0);
+            let got = F4::select3(mask, a, b);
+            for (c, got) in got.iter().enumerate() {
+                let want = F4::from_fn(|l| {
+                    let x = (10 * c + l) as f64;
+                    if bits & (1 << l) != 0 {
+                        x
+                    } else {
+                        -x
+                    }
+                });
+                assert_eq!(got.lanes(), want.lanes(), "mask {bits:04b}, component {c}");
+            }
+        }
     }
 }
