@@ -173,6 +173,26 @@ struct RowLists<'a> {
     owners: Option<&'a [u32]>,
 }
 
+/// The entries a force pass over the list's entries evaluates: each one's owner and
+/// partner, cut to the entries (entry e of the pass is entry e of these slices).
+#[derive(Clone, Copy)]
+struct EntryPairs<'a> {
+    owners: &'a [u32],
+    partners: &'a [u32],
+}
+
+impl<'a> EntryPairs<'a> {
+    /// The entries of the rows `rows` of `lists`, which must have their owners.
+    fn of_rows(lists: &RowLists<'a>, rows: &Range<usize>) -> Self {
+        let entries = lists.offsets[rows.start]..lists.offsets[rows.end];
+        let owners = lists.owners.expect("entry owners are made for this pass");
+        EntryPairs {
+            owners: &owners[entries.clone()],
+            partners: &lists.partners[entries],
+        }
+    }
+}
+
 /// Where a block of rows adds its force and torque contributions: in place into `f`,
 /// `torque` for the particles it keeps (all of them, or with a [`ThreadSplit`] those whose
 /// home block it is), the others appended to `later` in order.
@@ -258,23 +278,29 @@ struct PackedOut {
 }
 
 impl PackedOut {
-    /// Lane l, entry e of the list: records whether it touches (if recorded) and, if it
-    /// does, gives its forces.
+    /// Adds the lanes' contributions to `sink` in lane order (i's, then j's) and records
+    /// whether each touches (if recorded); returns how many touch.
     #[inline(always)]
-    fn lane(&self, l: usize, e: usize, touching: Option<&mut [bool]>) -> Option<Forces> {
-        if let Some(t) = touching {
-            t[e] = self.touch[l];
+    fn add_to(
+        &self,
+        sink: &mut Sink,
+        lanes: &LanePairs,
+        mut touching: Option<&mut [bool]>,
+    ) -> usize {
+        let mut interacting = 0;
+        for l in 0..LANES {
+            if let Some(t) = touching.as_deref_mut() {
+                t[lanes.es[l]] = self.touch[l];
+            }
+            if !self.touch[l] {
+                continue;
+            }
+            interacting += 1;
+            let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
+            sink.add(lanes.is[l], lane(&self.fi), lane(&self.ti));
+            sink.add(lanes.js[l], lane(&self.fj), lane(&self.tj));
         }
-        if !self.touch[l] {
-            return None;
-        }
-        let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
-        Some(Forces {
-            fi: lane(&self.fi),
-            ti: lane(&self.ti),
-            fj: lane(&self.fj),
-            tj: lane(&self.tj),
-        })
+        interacting
     }
 }
 
@@ -484,24 +510,16 @@ where
         select: bool,
         sink: &mut Sink,
     ) -> usize {
-        let RowLists {
-            offsets,
-            partners,
-            owners,
-        } = lists;
         if select {
-            let entries = offsets[rows.start]..offsets[rows.end];
-            let owners = owners.expect("entry owners are made for a selecting pass");
-            self.entries_selected(
-                view, domain, owners, partners, entries, state, scratch, step, sink,
-            )
+            let pairs = EntryPairs::of_rows(&lists, &rows);
+            self.entries_selected(view, domain, pairs, state, scratch, step, sink)
         } else if let Some(models) = self.packed_models() {
-            let entries = offsets[rows.start]..offsets[rows.end];
-            let owners = owners.expect("entry owners are made for the packed path");
-            self.entries_across_rows(
-                models, view, domain, owners, partners, entries, state, scratch, step, sink,
-            )
+            let pairs = EntryPairs::of_rows(&lists, &rows);
+            self.entries_across_rows(models, view, domain, pairs, state, scratch, step, sink)
         } else {
+            let RowLists {
+                offsets, partners, ..
+            } = lists;
             self.rows_all(
                 view, domain, offsets, partners, rows, state, scratch, step, sink,
             )
@@ -528,8 +546,6 @@ where
             history,
             mut touching,
         } = state;
-        // Entry e's history is the e-th chunk of HISTORY_LEN values (none if 0).
-        let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::<ROW_CHUNK>::default();
         let mut entry = 0;
@@ -558,13 +574,9 @@ where
                     let j = j as usize;
                     let g = geometry.get(s);
                     let e = entry + s;
-                    let hist = &mut history[e * hl..(e + 1) * hl];
-                    if let Some(t) = touching.as_deref_mut() {
-                        // The contact test of `pair` (doc 1.4).
-                        let radsum = view.radius[i] + view.radius[j];
-                        t[e] = g.rsq < radsum * radsum;
-                    }
-                    if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+                    let t = touching.as_deref_mut();
+                    if let Some(acc) = self.entry_pair(view, i, j, e, &g, history, t, scratch, step)
+                    {
                         interacting += 1;
                         if owned {
                             fi += acc.fi;
@@ -584,8 +596,8 @@ where
         interacting
     }
 
-    /// The entries `entries` of the list in order (`owners` and `partners` give each
-    /// entry's pair, `state` their histories from the first), for a combination with a
+    /// The entries `pairs` of the list in order (`state` their histories from the first),
+    /// for a combination with a
     /// packed path (`models`): in groups of [`LANES`] consecutive entries whatever rows they
     /// belong to, their [`PackedGeometry`] and contacts four at a time
     /// ([`Kernel::packed`]), the last `len % LANES` entries of the block one by one
@@ -603,20 +615,17 @@ where
         models: Packed,
         view: &View,
         domain: &Domain,
-        owners: &[u32],
-        partners: &[u32],
-        entries: Range<usize>,
+        pairs: EntryPairs,
         state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
         sink: &mut Sink,
     ) -> usize {
+        let EntryPairs { owners, partners } = pairs;
         let EntryState {
             history,
             mut touching,
         } = state;
-        let owners = &owners[entries.clone()];
-        let partners = &partners[entries];
         let owner = |e: usize| owners[e] as usize;
         let mut interacting = 0;
         let groups = partners.len() / LANES;
@@ -629,26 +638,13 @@ where
             };
             let geometry = PackedGeometry::of(domain, view.x, &lanes.is, &lanes.js);
             let out = self.packed::<true>(models, view, &lanes, &geometry, history, step);
-            for l in 0..LANES {
-                let t = touching.as_deref_mut();
-                let Some(acc) = out.lane(l, lanes.es[l], t) else {
-                    continue;
-                };
-                interacting += 1;
-                sink.add(lanes.is[l], acc.fi, acc.ti);
-                sink.add(lanes.js[l], acc.fj, acc.tj);
-            }
+            interacting += out.add_to(sink, &lanes, touching.as_deref_mut());
         }
-        for e in groups * LANES..partners.len() {
-            let (i, j) = (owner(e), partners[e] as usize);
+        for (e, &j) in partners.iter().enumerate().skip(groups * LANES) {
+            let (i, j) = (owner(e), j as usize);
             let g = Geometry::new(pair_delta(domain, &view.x[i], &view.x[j]));
-            if let Some(t) = touching.as_deref_mut() {
-                // The contact test of `pair` (doc 1.4).
-                let radsum = view.radius[i] + view.radius[j];
-                t[e] = g.rsq < radsum * radsum;
-            }
-            let hist = &mut history[e * 3..(e + 1) * 3];
-            if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+            let t = touching.as_deref_mut();
+            if let Some(acc) = self.entry_pair(view, i, j, e, &g, history, t, scratch, step) {
                 interacting += 1;
                 sink.add(i, acc.fi, acc.ti);
                 sink.add(j, acc.fj, acc.tj);
@@ -657,8 +653,8 @@ where
         interacting
     }
 
-    /// The entries `entries` of the list (`owners` and `partners` give each entry's pair,
-    /// `state` their histories from the first), in blocks of [`ENTRY_CHUNK`] whatever rows
+    /// The entries `pairs` of the list (`state` their histories from the first), in
+    /// blocks of [`ENTRY_CHUNK`] whatever rows
     /// they belong to: the candidates in the interaction range are selected first and only
     /// those evaluated, adding to the sink in entry order (an owner's sums in place, as the
     /// row loop's registers hold them: the same additions in the same order). For a list
@@ -671,14 +667,13 @@ where
         &self,
         view: &View,
         domain: &Domain,
-        owners: &[u32],
-        partners: &[u32],
-        entries: Range<usize>,
+        pairs: EntryPairs,
         state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
         sink: &mut Sink,
     ) -> usize {
+        let EntryPairs { owners, partners } = pairs;
         let EntryState {
             history,
             mut touching,
@@ -691,8 +686,6 @@ where
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::<ENTRY_CHUNK>::default();
         let packed = self.packed_models();
-        let owners = &owners[entries.clone()];
-        let partners = &partners[entries];
         let mut interacting = 0;
         for (c, (is, js)) in owners
             .chunks(ENTRY_CHUNK)
@@ -731,14 +724,7 @@ where
                     };
                     let g = geometry.packed(first);
                     let out = self.packed::<false>(models, view, &lanes, &g, history, step);
-                    for l in 0..LANES {
-                        let t = touching.as_deref_mut();
-                        if let Some(acc) = out.lane(l, lanes.es[l], t) {
-                            interacting += 1;
-                            sink.add(lanes.is[l], acc.fi, acc.ti);
-                            sink.add(lanes.js[l], acc.fj, acc.tj);
-                        }
-                    }
+                    interacting += out.add_to(sink, &lanes, touching.as_deref_mut());
                     first += LANES;
                 }
             }
@@ -747,13 +733,8 @@ where
                 let (i, j) = (is[k] as usize, js[k] as usize);
                 let g = geometry.get(s);
                 let e = base + k;
-                let hist = &mut history[e * hl..(e + 1) * hl];
-                if let Some(t) = touching.as_deref_mut() {
-                    // The contact test of `pair` (doc 1.4).
-                    let radsum = view.radius[i] + view.radius[j];
-                    t[e] = g.rsq < radsum * radsum;
-                }
-                if let Some(acc) = self.pair(view, i, j, &g, hist, scratch, step) {
+                let t = touching.as_deref_mut();
+                if let Some(acc) = self.entry_pair(view, i, j, e, &g, history, t, scratch, step) {
                     interacting += 1;
                     sink.add(i, acc.fi, acc.ti);
                     sink.add(j, acc.fj, acc.tj);
@@ -1075,6 +1056,40 @@ where
         } else {
             self.close(&mut c, history, scratch)
         }
+    }
+
+    /// The contact of entry `e` between i and j of geometry `g`, one at a time: records
+    /// whether it touches (if `touching` is recorded) and evaluates it with the entry's
+    /// history, the e-th chunk of `HISTORY_LEN` values ([`Kernel::pair`]).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn entry_pair(
+        &self,
+        view: &View,
+        i: usize,
+        j: usize,
+        e: usize,
+        g: &Geometry,
+        history: &mut [f64],
+        touching: Option<&mut [bool]>,
+        scratch: &mut C::Scratch,
+        step: Step,
+    ) -> Option<Forces> {
+        if let Some(t) = touching {
+            // The contact test of `pair` (doc 1.4).
+            let radsum = view.radius[i] + view.radius[j];
+            t[e] = g.rsq < radsum * radsum;
+        }
+        let hl = Self::HISTORY_LEN;
+        self.pair(
+            view,
+            i,
+            j,
+            g,
+            &mut history[e * hl..(e + 1) * hl],
+            scratch,
+            step,
+        )
     }
 
     /// One particle against a primitive wall whose resolver gave `gap` and Δ = `to_wall`
