@@ -597,11 +597,10 @@ where
     }
 
     /// The entries `pairs` of the list in order (`state` their histories from the first),
-    /// for a combination with a
-    /// packed path (`models`): in groups of [`LANES`] consecutive entries whatever rows they
-    /// belong to, their [`PackedGeometry`] and contacts four at a time
-    /// ([`Kernel::packed`]), the last `len % LANES` entries of the block one by one
-    /// ([`Kernel::pair`]). Packing across rows leaves no row a scalar
+    /// for a combination with a packed path (`models`): in groups of [`LANES`]
+    /// consecutive entries whatever rows they belong to, their [`PackedGeometry`] and
+    /// contacts four at a time ([`Kernel::packed`]), the last `len % LANES` entries of the
+    /// block one by one ([`Kernel::entry_pair`]). Packing across rows leaves no row a scalar
     /// tail (a dense bed's rows hold about six partners, so a third of its contacts went
     /// through the scalar path, each costing 2.3 times the instructions of a packed one).
     /// Every contribution is added in place (or kept for later) in entry order, the
@@ -765,9 +764,9 @@ where
     }
 
     /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
-    /// [`Kernel::packed_models`] accepts: the pairs `lanes`, whose geometries are the pairs
-    /// `first..` of `geometry`; with `CONSECUTIVE`, the lanes' entries are consecutive
-    /// (one bounds check for their histories). The same formulas as the scalar models' ([`surface::pair_motion`],
+    /// [`Kernel::packed_models`] accepts: the pairs `lanes` of geometries `geometry`; with
+    /// `CONSECUTIVE`, the lanes' entries are consecutive (one bounds check for their
+    /// histories, stored as one block). The same formulas as the scalar models' ([`surface::pair_motion`],
     /// [`Hertz::coefficients`], [`damped_spring`], [`shear_spring`]), then the sums of
     /// [`Forces::add_normal`] and [`Forces::add_tangential`] from zero, for four
     /// contacts per instruction: each lane's results are bitwise the scalar path's.
