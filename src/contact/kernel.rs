@@ -10,22 +10,23 @@ use super::cohesion::CohesionModel;
 use super::geometry::{
     pair_delta, ChunkGeometry, Geometry, PackedGeometry, ENTRY_CHUNK, ROW_CHUNK,
 };
-use super::materials::PairTable;
-use super::normal::{damped_spring, Hertz, NormalModel};
+use super::normal::NormalModel;
 use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
-use super::real::{per_component, per_lane, Mask4, Real, F4, LANES};
+use super::real::{per_lane, LANES};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
 use super::spec::ModelSpec;
 use super::surface;
-use super::tangential::history::shear_spring;
 use super::tangential::TangentialModel;
 use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot, PairContact};
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
+use packed::{LanePairs, Packed, WallLanes};
 use rayon::prelude::*;
 use std::ops::Range;
+
+mod packed;
 
 /// Lists shorter than this run the serial loop: below it, spreading the work over threads
 /// costs more than it saves.
@@ -255,60 +256,6 @@ impl<'a> Sink<'a> {
             self.later.push((x, f, torque));
         }
     }
-}
-
-/// The models of the kernel's packed path ([`Kernel::packed_models`]) and their type-pair
-/// tables: `Y*`, `G*`, `β` of [`Hertz`] and `μ` of [`super::tangential::History`], each in every lane if the
-/// simulation has one atom type.
-#[derive(Clone, Copy)]
-struct Packed<'a> {
-    hertz: &'a Hertz,
-    tables: [&'a PairTable; 4],
-    uniform: Option<[F4; 4]>,
-}
-
-/// What [`Kernel::packed`] gives for its four contacts: whether each touches and the force
-/// and torque increments on i and j of those that do (components by lane).
-struct PackedOut {
-    touch: [bool; LANES],
-    fi: [[f64; LANES]; 3],
-    ti: [[f64; LANES]; 3],
-    fj: [[f64; LANES]; 3],
-    tj: [[f64; LANES]; 3],
-}
-
-impl PackedOut {
-    /// Adds the lanes' contributions to `sink` in lane order (i's, then j's) and records
-    /// whether each touches (if recorded); returns how many touch.
-    #[inline(always)]
-    fn add_to(
-        &self,
-        sink: &mut Sink,
-        lanes: &LanePairs,
-        mut touching: Option<&mut [bool]>,
-    ) -> usize {
-        let mut interacting = 0;
-        for l in 0..LANES {
-            if let Some(t) = touching.as_deref_mut() {
-                t[lanes.es[l]] = self.touch[l];
-            }
-            if !self.touch[l] {
-                continue;
-            }
-            interacting += 1;
-            let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
-            sink.add(lanes.is[l], lane(&self.fi), lane(&self.ti));
-            sink.add(lanes.js[l], lane(&self.fj), lane(&self.tj));
-        }
-        interacting
-    }
-}
-
-/// The pairs of the packed path's lanes: owners `is`, partners `js`, entries `es`.
-struct LanePairs {
-    is: [usize; LANES],
-    js: [usize; LANES],
-    es: [usize; LANES],
 }
 
 /// One combination of sub-models. The history block of a contact is laid out
@@ -743,154 +690,6 @@ where
         interacting
     }
 
-    /// The models of the packed path, if this kernel's combination is one it evaluates:
-    /// `hertz` with `tangential history`, no rolling resistance, no cohesion (then the
-    /// history block is the shear displacement alone and nothing acts beyond contact).
-    #[inline(always)]
-    fn packed_models(&self) -> Option<Packed<'_>> {
-        if !(R::OFF && C::OFF && Self::HISTORY_LEN == 3 && T::HISTORY.len() == 3) {
-            return None;
-        }
-        if self.range_factor != 1.0 {
-            return None;
-        }
-        let (hertz, shear) = (self.normal.as_hertz()?, self.tangential.as_history()?);
-        let tables = [&hertz.yeff, &hertz.geff, &hertz.beta, &shear.friction];
-        Some(Packed {
-            hertz,
-            uniform: (self.ntypes == 1).then(|| tables.map(|t| F4::splat(t.at(0)))),
-            tables,
-        })
-    }
-
-    /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
-    /// [`Kernel::packed_models`] accepts: the pairs `lanes` of geometries `geometry`; with
-    /// `CONSECUTIVE`, the lanes' entries are consecutive (one bounds check for their
-    /// histories, stored as one block). The same formulas as the scalar models' ([`surface::pair_motion`],
-    /// [`Hertz::coefficients`], [`damped_spring`], [`shear_spring`]), then the sums of
-    /// [`Forces::add_normal`] and [`Forces::add_tangential`] from zero, for four
-    /// contacts per instruction: each lane's results are bitwise the scalar path's.
-    /// Stores the touching lanes' new shear displacements when updating histories (a lane
-    /// that does not touch keeps its history, as the scalar path leaves a pair apart) and
-    /// returns which lanes touch and their forces.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn packed<const CONSECUTIVE: bool>(
-        &self,
-        packed: Packed,
-        p: &View,
-        lanes: &LanePairs,
-        geometry: &PackedGeometry,
-        history: &mut [f64],
-        step: Step,
-    ) -> PackedOut {
-        let LanePairs { is, js, es } = lanes;
-        let at = |column: &[f64], xs: &[usize; LANES]| F4::from_fn(|l| column[xs[l]]);
-        let xyz = |column: &[Vec3], xs: &[usize; LANES]| {
-            [
-                F4::from_fn(|l| column[xs[l]].x),
-                F4::from_fn(|l| column[xs[l]].y),
-                F4::from_fn(|l| column[xs[l]].z),
-            ]
-        };
-        let (radi, mi) = (at(p.radius, is), at(p.mass, is));
-        let (radj, mj) = (at(p.radius, js), at(p.mass, js));
-        let PackedGeometry { d, rsq, r, rinv } = *geometry;
-        let radsum = radi + radj;
-        let touch = rsq.lt(radsum * radsum);
-        let reff = radi * radj / (radi + radj);
-        // m* as `effective_mass` gives it: a frozen partner counts as infinitely heavy.
-        let mut meff = mi * mj / (mi + mj);
-        if self.frozen_bit != 0 {
-            let frozen = |x: usize| p.mask[x] & self.frozen_bit != 0;
-            meff = F4::select(Mask4::from_fn(|l| frozen(is[l])), mj, meff);
-            meff = F4::select(Mask4::from_fn(|l| frozen(js[l])), mi, meff);
-        }
-        let motion = surface::pair_motion(
-            d,
-            r,
-            rinv,
-            radi,
-            radj,
-            radsum,
-            xyz(p.v, is),
-            xyz(p.v, js),
-            xyz(p.omega, is),
-            xyz(p.omega, js),
-        );
-        let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
-            let kind = |x: usize| p.kind[x] as usize - 1;
-            let tp = per_lane(|l| kind(is[l]) * self.ntypes + kind(js[l]));
-            packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
-        });
-        let hertz = packed.hertz;
-        let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
-        let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
-        let u0 = if CONSECUTIVE {
-            // Consecutive entries: one bounds check.
-            let e0 = es[0];
-            let h =
-                <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
-            per_component(|c| F4::from_fn(|l| h[3 * l + c]))
-        } else {
-            per_component(|c| F4::from_fn(|l| history[es[l] * 3 + c]))
-        };
-        let (ft, u) = shear_spring(
-            u0,
-            motion.en,
-            motion.vtr,
-            k.kt,
-            k.gammat,
-            friction,
-            fn_,
-            F4::splat(step.dt),
-            step.update,
-        );
-        // Forces::add_normal, then Forces::add_tangential, into zeros.
-        let n = motion.en;
-        let zero = F4::splat(0.0);
-        let fnn: [F4; 3] = per_component(|c| fn_ * n[c]);
-        let tor = [
-            n[1] * ft[2] - n[2] * ft[1],
-            n[2] * ft[0] - n[0] * ft[2],
-            n[0] * ft[1] - n[1] * ft[0],
-        ];
-        let fi: [F4; 3] = per_component(|c| (zero + fnn[c]) + ft[c]);
-        let fj: [F4; 3] = per_component(|c| (zero + -fnn[c]) + -ft[c]);
-        let ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
-        let tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
-        let lanes = |v: &[F4; 3]| per_component(|c| v[c].lanes());
-        let touching = touch.lanes();
-        if step.update {
-            // The touching lanes' new shear displacements; the others keep theirs.
-            let u = lanes(&per_component(|c| F4::select(touch, u[c], u0[c])));
-            if CONSECUTIVE {
-                let e0 = es[0];
-                let h = <&mut [f64; 3 * LANES]>::try_from(&mut history[e0 * 3..(e0 + LANES) * 3])
-                    .expect("entries");
-                for l in 0..LANES {
-                    for c in 0..3 {
-                        h[3 * l + c] = u[c][l];
-                    }
-                }
-            } else {
-                for l in 0..LANES {
-                    if touching[l] {
-                        history[es[l] * 3..es[l] * 3 + 3]
-                            .copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
-                    }
-                }
-            }
-        }
-        PackedOut {
-            touch: touching,
-            fi: lanes(&fi),
-            ti: lanes(&ti),
-            fj: lanes(&fj),
-            tj: lanes(&tj),
-        }
-    }
-
     /// Whether a force pass over `pairs` selects the partners in the interaction range
     /// before computing their square roots ([`ChunkGeometry`]): when fewer than 3/4 of the
     /// entries produced forces at the last pass. Either way the results are the same (a
@@ -1143,7 +942,10 @@ where
 
     /// The near particles `near` of a primitive wall with their history rows `values`
     /// (doc 1.4: `gap > wall.cutneighmax` skipped, `gap <= 0` contact, otherwise the
-    /// history zeroed beyond the cohesion range), adding into `sink`.
+    /// history zeroed beyond the cohesion range), adding into `sink`. The packed
+    /// combination takes the touching particles four at a time ([`Kernel::packed_wall`]),
+    /// the last `touching % 4` one by one; each particle is near a wall once, so the order
+    /// of its additions does not change.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn wall_rows(
@@ -1158,21 +960,55 @@ where
     ) {
         let range_gap = self.range_factor - 1.0;
         let hl = Self::HISTORY_LEN;
+        let packed = self.packed_models();
+        let mut lanes = WallLanes::default();
         for (r, &i) in near.iter().enumerate() {
             let radi = view.radius[i];
             let (gap, to_wall) = wall.resolve(&view.x[i], radi);
             if gap > wall.cutneighmax {
                 continue;
             }
-            let hist = &mut values[r * hl..(r + 1) * hl];
             if gap <= 0.0 || gap < range_gap * radi {
-                if let Some(acc) = self.wall(view, i, wall, gap, to_wall, hist, scratch, step) {
-                    sink.f[i - sink.first] += acc.fi;
-                    sink.torque[i - sink.first] += acc.ti;
+                if let Some(models) = packed {
+                    // range factor 1: here gap <= 0.
+                    if lanes.push(i, r, gap, to_wall) {
+                        self.packed_wall(models, view, wall, &lanes, values, sink, step);
+                        lanes.len = 0;
+                    }
+                    continue;
                 }
+                let hist = &mut values[r * hl..(r + 1) * hl];
+                self.wall_contact(view, i, wall, gap, to_wall, hist, sink, scratch, step);
             } else {
-                hist.fill(0.0);
+                values[r * hl..(r + 1) * hl].fill(0.0);
             }
+        }
+        for l in 0..lanes.len {
+            let (i, r) = (lanes.i[l], lanes.row[l]);
+            let hist = &mut values[r * hl..(r + 1) * hl];
+            let (gap, to_wall) = (lanes.gap[l], lanes.to_wall[l]);
+            self.wall_contact(view, i, wall, gap, to_wall, hist, sink, scratch, step);
+        }
+    }
+
+    /// [`Kernel::wall`] for particle i, its forces added into `sink`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn wall_contact(
+        &self,
+        view: &View,
+        i: usize,
+        wall: &PrimitiveWall,
+        gap: f64,
+        to_wall: Vec3,
+        hist: &mut [f64],
+        sink: &mut WallSink,
+        scratch: &mut C::Scratch,
+        step: Step,
+    ) {
+        if let Some(acc) = self.wall(view, i, wall, gap, to_wall, hist, scratch, step) {
+            sink.f[i - sink.first] += acc.fi;
+            sink.torque[i - sink.first] += acc.ti;
         }
     }
 

@@ -615,3 +615,102 @@ fn assert_pair_loops_agree(
         "histories grew"
     );
 }
+
+/// The packed wall path ([`Kernel::packed_wall`](super::kernel)) against the scalar one,
+/// bit for bit: a pass over eleven near particles (nine touching: two groups of four
+/// packed, the ninth alone; one near but apart, its history zeroed; one beyond
+/// `cutneighmax`, its history kept) against eleven passes over one particle each (one
+/// touching particle is never packed), over three steps with history updates. Two atom
+/// types with a wall of type 2, a z-cylinder sheared across its axis (the wall's velocity
+/// differs per particle, Δ has two components) and a sheared x-plane. The particles of
+/// type 1 move fast enough along the wall to slide (`kt |u| / |Fn|` is about
+/// `6 (G*/Y*) |u| / δ`, over 1 at the first step, against μ = 0.05 of types 1 and 2),
+/// those of type 2 twenty times slower (below μ = 0.9 once the overlap exceeds 2 um).
+#[test]
+fn packed_and_scalar_wall_contacts_agree_bitwise() {
+    use super::wall::{PrimitiveWall, WallShape};
+    let props = properties(&[
+        ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
+        ("poissonsRatio", per_type(&[0.45, 0.3])),
+        ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
+        ("coefficientFriction", per_pair(2, &[0.9, 0.05, 0.05, 0.9])),
+    ]);
+    let ff = build(&model("model hertz tangential history"), &props, 2, true)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let cylinder = WallShape::Cylinder {
+        axis: 2,
+        radius: 0.02,
+        c1: 0.0,
+        c2: 0.0,
+    };
+    let plane = WallShape::Plane {
+        axis: 0,
+        position: 0.0,
+    };
+    // the walls move at 6 mm/s (0.3/s times the cylinder's radius) and 5 mm/s
+    for (shape, shear_dim, speed) in [(cylinder, 0, 0.3), (plane, 1, 0.005)] {
+        let mut wall = PrimitiveWall::new(shape, 2, 2)
+            .and_then(|w| w.with_shear(shear_dim, speed))
+            .unwrap_or_else(|e| panic!("{e}"));
+        wall.cutneighmax = 0.0004;
+        let r = 0.001;
+        let mut p = Particles::default();
+        // gap of particle k: overlaps of 1..9 um, then 0.2 mm (near), then 1 mm (far).
+        let gaps: Vec<f64> = (1..=9)
+            .map(|k| -1.0e-6 * k as f64)
+            .chain([2e-4, 1e-3])
+            .collect();
+        for (k, gap) in gaps.iter().enumerate() {
+            let angle = 0.5 * k as f64;
+            let r = r * (1.0 + 0.05 * k as f64);
+            let x = match shape {
+                WallShape::Cylinder { radius, .. } => {
+                    let rho = radius - r - gap;
+                    Vec3::new(rho * angle.cos(), rho * angle.sin(), 0.003 * k as f64)
+                }
+                WallShape::Plane { .. } => Vec3::new(r + gap, 0.003 * k as f64, 0.0),
+            };
+            let i = p.push(NewParticle {
+                id: k as i64 + 1,
+                kind: 1 + (k % 2) as u32,
+                x,
+                radius: r,
+                density: 2500.0,
+            });
+            // type 2 slower: its contacts stick (mixed groups for Real::select3)
+            let s = if k % 2 == 0 { 1.0 } else { 0.05 };
+            p.v[i] = Vec3::new(-0.01, 0.2 * s * angle.sin(), 0.05 * s * k as f64);
+            p.omega[i] = Vec3::new(3.0, -(k as f64), 2.0) * s;
+        }
+        let n = p.len();
+        let run = |passes: Vec<Vec<usize>>| {
+            let mut q = p.clone();
+            let mut histories: Vec<_> = (passes.iter())
+                .map(|near| {
+                    let mut h = ff.new_wall_history();
+                    h.track(near.clone());
+                    h
+                })
+                .collect();
+            let mut out = Vec::new();
+            for _ in 0..3 {
+                q.f.iter_mut().for_each(|f| *f = Vec3::zeros());
+                q.torque.iter_mut().for_each(|t| *t = Vec3::zeros());
+                for h in &mut histories {
+                    ff.compute_wall(&mut q, &wall, h, 1e-5, true, false);
+                }
+                let values: Vec<f64> = histories.iter().flat_map(|h| h.values().to_vec()).collect();
+                out.push((q.f.clone(), q.torque.clone(), values));
+            }
+            out
+        };
+        let one_pass = run(vec![(0..n).collect()]);
+        let singles = run((0..n).map(|i| vec![i]).collect());
+        assert_eq!(one_pass, singles);
+        let (f, _, values) = &one_pass[2];
+        assert!(f[..9].iter().all(|f| f.norm() > 0.0), "nine touch: {f:?}");
+        assert!(f[9..].iter().all(|f| *f == Vec3::zeros()), "two apart");
+        let grew = |u: &[f64]| u.iter().any(|&u| u != 0.0);
+        assert!(values[..27].chunks(3).all(grew), "histories grew");
+    }
+}

@@ -146,16 +146,27 @@ impl PrimitiveWall {
     ///   `gap = (ρ - R) - r`, `f = (ρ - R)/ρ`, `Δ_b = -dy f`, `Δ_c = -dz f`; inside:
     ///   `gap = (R - ρ) - r`, `f = (R - ρ)/ρ`, `Δ_b = dy f`, `Δ_c = dz f`; `Δ_a = 0`.
     pub fn resolve(&self, x: &Vec3, r: f64) -> (f64, Vec3) {
-        let mut delta = Vec3::zeros();
+        // Δ built by component selects, not stores at a variable index: those made the
+        // wall loop reload Δ from the stack before its stores could forward (a stall per
+        // particle, 15 % of a dense bed's wall pass).
+        let pick = |k: usize, (a, va): (usize, f64), (b, vb): (usize, f64)| {
+            if k == a {
+                va
+            } else if k == b {
+                vb
+            } else {
+                0.0
+            }
+        };
+        let at = |a, b| Vec3::new(pick(0, a, b), pick(1, a, b), pick(2, a, b));
         match self.shape {
             WallShape::Plane { axis, position } => {
-                delta[axis] = position - x[axis];
                 let gap = if x[axis] > position {
                     x[axis] - position - r
                 } else {
                     position - x[axis] - r
                 };
-                (gap, delta)
+                (gap, at((axis, position - x[axis]), (axis, 0.0)))
             }
             WallShape::Cylinder {
                 axis,
@@ -167,17 +178,14 @@ impl PrimitiveWall {
                 let dy = x[b] - c1;
                 let dz = x[c] - c2;
                 let dist = (dy * dy + dz * dz).sqrt();
-                if dist > radius {
+                let (gap, delta_b, delta_c) = if dist > radius {
                     let fact = (dist - radius) / dist;
-                    delta[b] = -dy * fact;
-                    delta[c] = -dz * fact;
-                    (dist - radius - r, delta)
+                    (dist - radius - r, -dy * fact, -dz * fact)
                 } else {
                     let fact = (radius - dist) / dist;
-                    delta[b] = dy * fact;
-                    delta[c] = dz * fact;
-                    (radius - dist - r, delta)
-                }
+                    (radius - dist - r, dy * fact, dz * fact)
+                };
+                (gap, at((b, delta_b), (c, delta_c)))
             }
         }
     }

@@ -1,0 +1,361 @@
+//! The kernel's packed path: four contacts per instruction (`F4` lanes) for the combination
+//! `hertz` + `tangential history` without rolling resistance or cohesion, pairs
+//! ([`Kernel::packed`]) and primitive walls ([`Kernel::packed_wall`]). Each lane evaluates
+//! the scalar models' formulas in their order, so its results are bitwise the scalar
+//! path's (`physics_tests`: the loops agree; `wall_tests` for walls).
+
+use super::{Kernel, Sink, Step, View, WallSink};
+use crate::contact::cohesion::CohesionModel;
+use crate::contact::geometry::PackedGeometry;
+use crate::contact::materials::PairTable;
+use crate::contact::normal::{damped_spring, Hertz, NormalModel};
+use crate::contact::real::{per_component, per_lane, Mask4, Real, F4, LANES};
+use crate::contact::rolling::RollingModel;
+use crate::contact::surface::{self, Motion};
+use crate::contact::tangential::history::shear_spring;
+use crate::contact::tangential::TangentialModel;
+use crate::contact::wall::PrimitiveWall;
+use crate::engine::particles::Vec3;
+
+/// The models of the kernel's packed path ([`Kernel::packed_models`]) and their type-pair
+/// tables: `Y*`, `G*`, `β` of [`Hertz`] and `μ` of
+/// [`crate::contact::tangential::History`], each in every lane if the simulation has one
+/// atom type.
+#[derive(Clone, Copy)]
+pub(super) struct Packed<'a> {
+    hertz: &'a Hertz,
+    tables: [&'a PairTable; 4],
+    uniform: Option<[F4; 4]>,
+}
+
+/// What [`Kernel::packed`] gives for its four contacts: whether each touches and the force
+/// and torque increments on i and j of those that do (components by lane).
+pub(super) struct PackedOut {
+    touch: [bool; LANES],
+    fi: [[f64; LANES]; 3],
+    ti: [[f64; LANES]; 3],
+    fj: [[f64; LANES]; 3],
+    tj: [[f64; LANES]; 3],
+}
+
+impl PackedOut {
+    /// Adds the lanes' contributions to `sink` in lane order (i's, then j's) and records
+    /// whether each touches (if recorded); returns how many touch.
+    #[inline(always)]
+    pub(super) fn add_to(
+        &self,
+        sink: &mut Sink,
+        lanes: &LanePairs,
+        mut touching: Option<&mut [bool]>,
+    ) -> usize {
+        let mut interacting = 0;
+        for l in 0..LANES {
+            if let Some(t) = touching.as_deref_mut() {
+                t[lanes.es[l]] = self.touch[l];
+            }
+            if !self.touch[l] {
+                continue;
+            }
+            interacting += 1;
+            let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
+            sink.add(lanes.is[l], lane(&self.fi), lane(&self.ti));
+            sink.add(lanes.js[l], lane(&self.fj), lane(&self.tj));
+        }
+        interacting
+    }
+}
+
+/// The pairs of the packed path's lanes: owners `is`, partners `js`, entries `es`.
+pub(super) struct LanePairs {
+    pub(super) is: [usize; LANES],
+    pub(super) js: [usize; LANES],
+    pub(super) es: [usize; LANES],
+}
+
+/// Up to [`LANES`] particles touching one primitive wall, gathered for
+/// [`Kernel::packed_wall`]: the particle `i`, its row of the wall's history `row`, and
+/// what the wall's resolver gave for it (`gap <= 0`, `to_wall` = Δ).
+#[derive(Default)]
+pub(super) struct WallLanes {
+    pub(super) len: usize,
+    pub(super) i: [usize; LANES],
+    pub(super) row: [usize; LANES],
+    pub(super) gap: [f64; LANES],
+    pub(super) to_wall: [Vec3; LANES],
+}
+
+impl WallLanes {
+    /// Takes one more touching particle; returns whether the lanes are full.
+    #[inline(always)]
+    pub(super) fn push(&mut self, i: usize, row: usize, gap: f64, to_wall: Vec3) -> bool {
+        let l = self.len;
+        self.i[l] = i;
+        self.row[l] = row;
+        self.gap[l] = gap;
+        self.to_wall[l] = to_wall;
+        self.len += 1;
+        self.len == LANES
+    }
+}
+
+/// The normal and tangential forces of four touching contacts and their new shear
+/// displacements ([`Kernel::packed_forces`]).
+struct PackedForces {
+    fn_: F4,
+    ft: [F4; 3],
+    u: [F4; 3],
+}
+
+impl PackedForces {
+    /// `τ = n × Ft` ([`crate::contact::record::Forces::add_tangential`]).
+    #[inline(always)]
+    fn torque_arm(&self, n: &[F4; 3]) -> [F4; 3] {
+        let ft = &self.ft;
+        [
+            n[1] * ft[2] - n[2] * ft[1],
+            n[2] * ft[0] - n[0] * ft[2],
+            n[0] * ft[1] - n[1] * ft[0],
+        ]
+    }
+}
+
+/// A lane's components of `v` (one array per component).
+#[inline(always)]
+fn lanes_of(v: &[F4; 3]) -> [[f64; LANES]; 3] {
+    per_component(|c| v[c].lanes())
+}
+
+/// The x, y, z components of `column` at the rows `xs`.
+#[inline(always)]
+fn gather3(column: &[Vec3], xs: &[usize; LANES]) -> [F4; 3] {
+    per_component(|c| F4::from_fn(|l| column[xs[l]][c]))
+}
+
+impl<N, T, R, C> Kernel<N, T, R, C>
+where
+    N: NormalModel,
+    T: TangentialModel,
+    R: RollingModel,
+    C: CohesionModel,
+{
+    /// The models of the packed path, if this kernel's combination is one it evaluates:
+    /// `hertz` with `tangential history`, no rolling resistance, no cohesion (then the
+    /// history block is the shear displacement alone and nothing acts beyond contact).
+    #[inline(always)]
+    pub(super) fn packed_models(&self) -> Option<Packed<'_>> {
+        if !(R::OFF && C::OFF && Self::HISTORY_LEN == 3 && T::HISTORY.len() == 3) {
+            return None;
+        }
+        if self.range_factor != 1.0 {
+            return None;
+        }
+        let (hertz, shear) = (self.normal.as_hertz()?, self.tangential.as_history()?);
+        let tables = [&hertz.yeff, &hertz.geff, &hertz.beta, &shear.friction];
+        Some(Packed {
+            hertz,
+            uniform: (self.ntypes == 1).then(|| tables.map(|t| F4::splat(t.at(0)))),
+            tables,
+        })
+    }
+
+    /// The models' part of four touching contacts: the type pairs' `Y*`, `G*`, `β`, `μ`
+    /// (from `tp` unless the simulation has one type), [`Hertz::coefficients`] for
+    /// `R* = reff`, `m* = meff` and the overlap of `motion`, the normal force
+    /// ([`damped_spring`]) and the shear spring ([`shear_spring`]) from the stored
+    /// displacements `u0`.
+    #[inline(always)]
+    fn packed_forces(
+        &self,
+        packed: Packed,
+        tp: impl FnOnce() -> [usize; LANES],
+        (reff, meff): (F4, F4),
+        motion: &Motion<F4>,
+        u0: [F4; 3],
+        step: Step,
+    ) -> PackedForces {
+        let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
+            let tp = tp();
+            packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
+        });
+        let hertz = packed.hertz;
+        let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
+        let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
+        let (ft, u) = shear_spring(
+            u0,
+            motion.en,
+            motion.vtr,
+            k.kt,
+            k.gammat,
+            friction,
+            fn_,
+            F4::splat(step.dt),
+            step.update,
+        );
+        PackedForces { fn_, ft, u }
+    }
+
+    /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
+    /// [`Kernel::packed_models`] accepts: the pairs `lanes` of geometries `geometry`; with
+    /// `CONSECUTIVE`, the lanes' entries are consecutive (one bounds check for their
+    /// histories, stored as one block). The same formulas as the scalar models'
+    /// ([`surface::pair_motion`], [`Kernel::packed_forces`]), then the sums of
+    /// [`crate::contact::record::Forces::add_normal`] and `add_tangential` from zero, for
+    /// four contacts per instruction: each lane's results are bitwise the scalar path's.
+    /// Stores the touching lanes' new shear displacements when updating histories (a lane
+    /// that does not touch keeps its history, as the scalar path leaves a pair apart) and
+    /// returns which lanes touch and their forces.
+    #[inline(always)]
+    pub(super) fn packed<const CONSECUTIVE: bool>(
+        &self,
+        packed: Packed,
+        p: &View,
+        lanes: &LanePairs,
+        geometry: &PackedGeometry,
+        history: &mut [f64],
+        step: Step,
+    ) -> PackedOut {
+        let LanePairs { is, js, es } = lanes;
+        let at = |column: &[f64], xs: &[usize; LANES]| F4::from_fn(|l| column[xs[l]]);
+        let (radi, mi) = (at(p.radius, is), at(p.mass, is));
+        let (radj, mj) = (at(p.radius, js), at(p.mass, js));
+        let PackedGeometry { d, rsq, r, rinv } = *geometry;
+        let radsum = radi + radj;
+        let touch = rsq.lt(radsum * radsum);
+        let reff = radi * radj / (radi + radj);
+        // m* as `effective_mass` gives it: a frozen partner counts as infinitely heavy.
+        let mut meff = mi * mj / (mi + mj);
+        if self.frozen_bit != 0 {
+            let frozen = |x: usize| p.mask[x] & self.frozen_bit != 0;
+            meff = F4::select(Mask4::from_fn(|l| frozen(is[l])), mj, meff);
+            meff = F4::select(Mask4::from_fn(|l| frozen(js[l])), mi, meff);
+        }
+        let motion = surface::pair_motion(
+            d,
+            r,
+            rinv,
+            radi,
+            radj,
+            radsum,
+            gather3(p.v, is),
+            gather3(p.v, js),
+            gather3(p.omega, is),
+            gather3(p.omega, js),
+        );
+        let u0 = if CONSECUTIVE {
+            // Consecutive entries: one bounds check.
+            let e0 = es[0];
+            let h =
+                <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
+            per_component(|c| F4::from_fn(|l| h[3 * l + c]))
+        } else {
+            per_component(|c| F4::from_fn(|l| history[es[l] * 3 + c]))
+        };
+        let kind = |x: usize| p.kind[x] as usize - 1;
+        let tp = || per_lane(|l| kind(is[l]) * self.ntypes + kind(js[l]));
+        let forces = self.packed_forces(packed, tp, (reff, meff), &motion, u0, step);
+        // Forces::add_normal, then Forces::add_tangential, into zeros.
+        let n = motion.en;
+        let zero = F4::splat(0.0);
+        let fnn: [F4; 3] = per_component(|c| forces.fn_ * n[c]);
+        let tor = forces.torque_arm(&n);
+        let ft = forces.ft;
+        let fi: [F4; 3] = per_component(|c| (zero + fnn[c]) + ft[c]);
+        let fj: [F4; 3] = per_component(|c| (zero + -fnn[c]) + -ft[c]);
+        let ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
+        let tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
+        let touching = touch.lanes();
+        if step.update {
+            // The touching lanes' new shear displacements; the others keep theirs.
+            let u = lanes_of(&per_component(|c| F4::select(touch, forces.u[c], u0[c])));
+            if CONSECUTIVE {
+                let e0 = es[0];
+                let h = <&mut [f64; 3 * LANES]>::try_from(&mut history[e0 * 3..(e0 + LANES) * 3])
+                    .expect("entries");
+                for l in 0..LANES {
+                    for c in 0..3 {
+                        h[3 * l + c] = u[c][l];
+                    }
+                }
+            } else {
+                for l in 0..LANES {
+                    if touching[l] {
+                        history[es[l] * 3..es[l] * 3 + 3]
+                            .copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
+                    }
+                }
+            }
+        }
+        PackedOut {
+            touch: touching,
+            fi: lanes_of(&fi),
+            ti: lanes_of(&ti),
+            fj: lanes_of(&fj),
+            tj: lanes_of(&tj),
+        }
+    }
+
+    /// [`LANES`] particles touching the primitive wall `wall` at once, the packed path of
+    /// [`Kernel::wall`]: the record's `R* = R_i`, `m* = m_i`, the wall's material type and
+    /// velocity at the particle, [`surface::wall_motion`] for `d = -Δ`, `δ_w = -gap`,
+    /// `r_w = R_i - δ_w`, then [`Kernel::packed_forces`] and the sums of `add_normal` and
+    /// `add_tangential` from zero (i only), each lane bitwise the scalar path's. Stores the
+    /// new shear displacements in the lanes' rows of `values` when updating histories and
+    /// adds the forces and torques into `sink`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn packed_wall(
+        &self,
+        packed: Packed,
+        p: &View,
+        wall: &PrimitiveWall,
+        lanes: &WallLanes,
+        values: &mut [f64],
+        sink: &mut WallSink,
+        step: Step,
+    ) {
+        let WallLanes {
+            i, row, to_wall, ..
+        } = lanes;
+        let (radi, mi) = (
+            F4::from_fn(|l| p.radius[i[l]]),
+            F4::from_fn(|l| p.mass[i[l]]),
+        );
+        let deltan_wall = -F4::from_fn(|l| lanes.gap[l]);
+        let r = radi - deltan_wall;
+        let rinv = F4::splat(1.0) / r;
+        let d = per_component(|c| -F4::from_fn(|l| to_wall[l][c]));
+        let v_wall = per_lane(|l| wall.velocity_at(&p.x[i[l]]));
+        let motion = surface::wall_motion(
+            d,
+            r,
+            rinv,
+            radi,
+            deltan_wall,
+            gather3(p.v, i),
+            per_component(|c| F4::from_fn(|l| v_wall[l][c])),
+            gather3(p.omega, i),
+        );
+        let u0 = per_component(|c| F4::from_fn(|l| values[row[l] * 3 + c]));
+        let jtype = wall.wall_type as usize - 1;
+        let tp = || per_lane(|l| (p.kind[i[l]] as usize - 1) * self.ntypes + jtype);
+        let forces = self.packed_forces(packed, tp, (radi, mi), &motion, u0, step);
+        let n = motion.en;
+        let zero = F4::splat(0.0);
+        let tor = forces.torque_arm(&n);
+        let fi = lanes_of(&per_component(|c| {
+            (zero + forces.fn_ * n[c]) + forces.ft[c]
+        }));
+        let ti = lanes_of(&per_component(|c| zero + -motion.cri * tor[c]));
+        if step.update {
+            let u = lanes_of(&forces.u);
+            for l in 0..LANES {
+                values[row[l] * 3..row[l] * 3 + 3].copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
+            }
+        }
+        for l in 0..LANES {
+            let x = i[l] - sink.first;
+            sink.f[x] += Vec3::new(fi[0][l], fi[1][l], fi[2][l]);
+            sink.torque[x] += Vec3::new(ti[0][l], ti[1][l], ti[2][l]);
+        }
+    }
+}
