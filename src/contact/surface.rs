@@ -81,7 +81,7 @@ impl<R: Real> Motion<R> {
     /// `v_r` (m/s), overlap `δ` (m), lever arms and scaled relative spin `w` (1/s):
     /// `n = d (1/r)`; `v_n = v_r · n`; `v_tr` from [`tangential_velocity_of`].
     #[inline(always)]
-    fn new(d: [R; 3], rinv: R, vr: [R; 3], deltan: R, (cri, crj): (R, R), wr: [R; 3]) -> Self {
+    pub fn new(d: [R; 3], rinv: R, vr: [R; 3], deltan: R, (cri, crj): (R, R), wr: [R; 3]) -> Self {
         let en = [d[0] * rinv, d[1] * rinv, d[2] * rinv];
         let vn = vr[0] * en[0] + vr[1] * en[1] + vr[2] * en[2];
         let vtr = tangential_velocity_of(en, vn, d, vr, wr);

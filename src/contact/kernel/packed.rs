@@ -2,7 +2,8 @@
 //! `hertz` + `tangential history` without rolling resistance or cohesion, pairs
 //! ([`Kernel::packed`]) and primitive walls ([`Kernel::packed_wall`]). Each lane evaluates
 //! the scalar models' formulas in their order, so its results are bitwise the scalar
-//! path's (`physics_tests`: the loops agree; `wall_tests` for walls).
+//! path's (`physics_tests`: `selecting_and_row_loops_agree_bitwise` and its variants for
+//! pairs, `packed_and_scalar_wall_contacts_agree_bitwise` for walls).
 
 use super::{Kernel, Sink, Step, View, WallSink};
 use crate::contact::cohesion::CohesionModel;
@@ -125,10 +126,21 @@ fn lanes_of(v: &[F4; 3]) -> [[f64; LANES]; 3] {
     per_component(|c| v[c].lanes())
 }
 
+/// The x, y, z components of the lanes' vectors `v(l)` (named fields: a component index
+/// on nalgebra's vectors cost the pair loop 3 % more instructions).
+#[inline(always)]
+fn xyz(v: impl Fn(usize) -> Vec3) -> [F4; 3] {
+    [
+        F4::from_fn(|l| v(l).x),
+        F4::from_fn(|l| v(l).y),
+        F4::from_fn(|l| v(l).z),
+    ]
+}
+
 /// The x, y, z components of `column` at the rows `xs`.
 #[inline(always)]
 fn gather3(column: &[Vec3], xs: &[usize; LANES]) -> [F4; 3] {
-    per_component(|c| F4::from_fn(|l| column[xs[l]][c]))
+    xyz(|l| column[xs[l]])
 }
 
 impl<N, T, R, C> Kernel<N, T, R, C>
@@ -323,7 +335,7 @@ where
         let deltan_wall = -F4::from_fn(|l| lanes.gap[l]);
         let r = radi - deltan_wall;
         let rinv = F4::splat(1.0) / r;
-        let d = per_component(|c| -F4::from_fn(|l| to_wall[l][c]));
+        let d = xyz(|l| -to_wall[l]);
         let v_wall = per_lane(|l| wall.velocity_at(&p.x[i[l]]));
         let motion = surface::wall_motion(
             d,
@@ -332,7 +344,7 @@ where
             radi,
             deltan_wall,
             gather3(p.v, i),
-            per_component(|c| F4::from_fn(|l| v_wall[l][c])),
+            xyz(|l| v_wall[l]),
             gather3(p.omega, i),
         );
         let u0 = per_component(|c| F4::from_fn(|l| values[row[l] * 3 + c]));
