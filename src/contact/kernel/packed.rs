@@ -126,8 +126,7 @@ fn lanes_of(v: &[F4; 3]) -> [[f64; LANES]; 3] {
     per_component(|c| v[c].lanes())
 }
 
-/// The x, y, z components of the lanes' vectors `v(l)` (named fields: a component index
-/// on nalgebra's vectors cost the pair loop 3 % more instructions).
+/// The x, y, z components of the lanes' vectors `v(l)`.
 #[inline(always)]
 fn xyz(v: impl Fn(usize) -> Vec3) -> [F4; 3] {
     [
