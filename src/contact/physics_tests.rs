@@ -530,13 +530,19 @@ fn selecting_and_row_loops_agree_bitwise() {
 /// with type 1 (most of those stick).
 #[test]
 fn loops_agree_with_types_frozen_partners_and_sliding() {
-    let props = properties(&[
+    let props = two_types([0.9, 0.05, 0.05, 0.05]);
+    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
+}
+
+/// Two atom types of different `Y`, `ν` and restitution per type pair, with the friction
+/// coefficients `mu` of the type pairs (1,1), (1,2), (2,1), (2,2).
+fn two_types(mu: [f64; 4]) -> GlobalProperties {
+    properties(&[
         ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
         ("poissonsRatio", per_type(&[0.45, 0.3])),
         ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
-        ("coefficientFriction", per_pair(2, &[0.9, 0.05, 0.05, 0.05])),
-    ]);
-    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
+        ("coefficientFriction", per_pair(2, &mu)),
+    ])
 }
 
 /// The check of the two loops: partner `k` (0..19) of each centre has type
@@ -629,12 +635,7 @@ fn assert_pair_loops_agree(
 #[test]
 fn packed_and_scalar_wall_contacts_agree_bitwise() {
     use super::wall::{PrimitiveWall, WallShape};
-    let props = properties(&[
-        ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
-        ("poissonsRatio", per_type(&[0.45, 0.3])),
-        ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
-        ("coefficientFriction", per_pair(2, &[0.9, 0.05, 0.05, 0.9])),
-    ]);
+    let props = two_types([0.9, 0.05, 0.05, 0.9]);
     let ff = build(&model("model hertz tangential history"), &props, 2, true)
         .unwrap_or_else(|e| panic!("{e}"));
     let cylinder = WallShape::Cylinder {
