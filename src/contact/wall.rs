@@ -145,6 +145,7 @@ impl PrimitiveWall {
     ///   `dy = x_b - c1`, `dz = x_c - c2`, `ρ = sqrt(dy² + dz²)`; outside (`ρ > R`):
     ///   `gap = (ρ - R) - r`, `f = (ρ - R)/ρ`, `Δ_b = -dy f`, `Δ_c = -dz f`; inside:
     ///   `gap = (R - ρ) - r`, `f = (R - ρ)/ρ`, `Δ_b = dy f`, `Δ_c = dz f`; `Δ_a = 0`.
+    #[inline]
     pub fn resolve(&self, x: &Vec3, r: f64) -> (f64, Vec3) {
         // Δ built by component selects, not stores at a variable index: those made the
         // wall loop reload Δ from the stack before its stores could forward (a stall per
