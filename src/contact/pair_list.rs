@@ -244,7 +244,7 @@ impl PairList {
     }
 
     /// Each entry's owner, if a force pass made the column since the last rebuild (a
-    /// selecting pass does, see [`PairList::parts_mut`]); the entries of the list whatever
+    /// selecting pass does, see `PairList::parts_mut`); the entries of the list whatever
     /// their rows, for readers that would otherwise loop over short rows.
     pub fn entry_owners(&self) -> Option<&[u32]> {
         self.owners.as_deref()

@@ -25,7 +25,7 @@ const NONE: u32 = u32::MAX;
 /// ID -> index.
 #[derive(Clone, Debug)]
 pub enum IdMap {
-    /// `map array`: `table[id]` is the index or [`NONE`].
+    /// `map array`: `table[id]` is the index or `NONE`.
     Array(Vec<u32>),
     /// `map hash`.
     Hash(HashMap<i64, u32>),

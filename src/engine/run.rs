@@ -594,7 +594,7 @@ impl Simulation {
         Ok(())
     }
 
-    /// Removes particles (keep[i] false), keeping fixes' per-particle state aligned; the pair
+    /// Removes particles (`keep[i]` false), keeping fixes' per-particle state aligned; the pair
     /// list must be rebuilt afterwards.
     pub fn remove_particles(&mut self, keep: &[bool]) {
         let order: Vec<usize> = (0..keep.len()).filter(|&i| keep[i]).collect();

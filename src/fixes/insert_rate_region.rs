@@ -7,7 +7,7 @@
 //! `massrate / E[m]` with the distribution's expected mass), rounded up or down at random
 //! so that the expectation is `n` (2.468 per insertion gave 3, 2, 2, 3 in LIGGGHTS 3.8),
 //! and at most what is left of the total: `nparticles N`, or `floor(M / E[m])` for `mass M`
-//! (`mass 0.0134` with E[m] = 6.702064e-4 kg: 19 particles). `INF` inserts forever.
+//! (`mass 0.0134` with `E[m]` = 6.702064e-4 kg: 19 particles). `INF` inserts forever.
 //! Particles that do not fit are tried again at later insertions. An insertion that draws
 //! 0 particles warns ("Inserting no particle - check particle insertion settings").
 //!

@@ -322,7 +322,7 @@ const CUBE_MARGIN: f64 = 1e-12;
 /// Whether `gap < rupture_gap(contact_angle, bridge_volume)` (m), as that comparison
 /// decides it, but without the cube root where the answer is certain: the rupture gap is
 /// `a cbrt(V)` with `a = (1 + 0.5 θ) 0.1`, and since cubing is monotonic, `gap³` below
-/// `a³ V` by more than [`CUBE_MARGIN`] (relative) means the gap is below it, above it by
+/// `a³ V` by more than `CUBE_MARGIN` (relative) means the gap is below it, above it by
 /// more means above, whatever the last bits of either side. Only in between (a bridge within
 /// 1e-12 of rupturing), for tiny or non-finite values, is the rupture gap computed.
 #[inline(always)]

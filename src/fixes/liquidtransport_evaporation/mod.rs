@@ -30,7 +30,7 @@
 //! temperature in the heat fix, and T_0 above would not undo an update that did not happen.
 //!
 //! Outputs: `f_ID` is the liquid mass on the particles; `f_ID[1..6]` the ledger (on
-//! particles, evaporated, deleted, supplied, imbalance = [1] + [2] + [3] - [4], latent heat
+//! particles, evaporated, deleted, supplied, imbalance = `[1] + [2] + [3] - [4]`, latent heat
 //! spent Σ L dm); `f_ID[6 + k]` the deleted solid volume of material k, also readable as
 //! `ID.total_deleted_solid_k` in thermo.
 
