@@ -22,7 +22,7 @@ use super::wall::{PrimitiveWall, WallHistory};
 use super::{ForceField, HistorySlot, PairContact};
 use crate::engine::domain::Domain;
 use crate::engine::particles::{Particles, Vec3};
-use packed::{LanePairs, Packed, WallLanes};
+use packed::{LanePairs, OwnerSums, Packed, WallLanes};
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -551,9 +551,9 @@ where
     /// tail (a dense bed's rows hold about six partners, so a third of its contacts went
     /// through the scalar path, each costing 2.3 times the instructions of a packed one).
     /// Every contribution is added in place (or kept for later) in entry order, the
-    /// owner's too: every particle gets the same additions in the same order as in a loop
-    /// over the rows that holds the owner's sums in registers. Returns the number of
-    /// entries that produced forces.
+    /// owner's through [`OwnerSums`] across consecutive groups: every particle gets the
+    /// same additions in the same order as in a loop over the rows that holds the owner's
+    /// sums in registers. Returns the number of entries that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     fn entries_across_rows(
@@ -575,6 +575,7 @@ where
         let owner = |e: usize| owners[e] as usize;
         let mut interacting = 0;
         let groups = partners.len() / LANES;
+        let mut sums = OwnerSums::default();
         for g in 0..groups {
             let first = g * LANES;
             let lanes = LanePairs {
@@ -584,8 +585,9 @@ where
             };
             let geometry = PackedGeometry::of(domain, view.x, &lanes.is, &lanes.js);
             let out = self.packed::<true>(models, view, &lanes, &geometry, history, step);
-            interacting += out.add_to(sink, &lanes, touching.as_deref_mut());
+            interacting += out.add_to(sink, &lanes, touching.as_deref_mut(), &mut sums);
         }
+        sums.flush(sink);
         for (e, &j) in partners.iter().enumerate().skip(groups * LANES) {
             let (i, j) = (owner(e), j as usize);
             let g = Geometry::new(pair_delta(domain, &view.x[i], &view.x[j]));
@@ -662,6 +664,7 @@ where
             let mut first = 0;
             if let Some(models) = packed {
                 // Whole groups of LANES selected pairs at once, the rest below.
+                let mut sums = OwnerSums::default();
                 while first + LANES <= selected.end {
                     let lanes = LanePairs {
                         is: per_lane(|l| is[geometry.k[first + l]] as usize),
@@ -670,9 +673,10 @@ where
                     };
                     let g = geometry.packed(first);
                     let out = self.packed::<false>(models, view, &lanes, &g, history, step);
-                    interacting += out.add_to(sink, &lanes, touching.as_deref_mut());
+                    interacting += out.add_to(sink, &lanes, touching.as_deref_mut(), &mut sums);
                     first += LANES;
                 }
+                sums.flush(sink);
             }
             for s in selected.skip(first) {
                 let k = geometry.k[s];

@@ -515,7 +515,9 @@ fn missing_properties_are_named() {
 /// evaluates the last three alone, two of them touching; the selecting loop packs those
 /// two (its second block, entries 64-94, selects 16 touching pairs) and evaluates the
 /// last two touching pairs of its first block alone (34 selected), so packed and scalar
-/// contacts are compared both ways (and the second block starts inside a row).
+/// contacts are compared both ways (and the second block starts inside a row). Both are
+/// also compared with the scalar path alone (one list per pair), which checks the packed
+/// lanes and the order in which their sums are added.
 #[test]
 fn selecting_and_row_loops_agree_bitwise() {
     assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
@@ -613,6 +615,31 @@ fn assert_pair_loops_agree(
     let selected = run(0);
     let full = run(pairs.len());
     assert_eq!(selected, full);
+    // The scalar path: one list per pair (a single entry is never packed), each step's
+    // forces summed over the lists in entry order, as one pass adds them.
+    let mut q = p.clone();
+    let mut lists: Vec<PairList> = (pairs.iter())
+        .map(|&pair| {
+            let mut list = ff.new_pair_list();
+            list.rebuild_from_pairs(&[pair], &q, &domain());
+            list
+        })
+        .collect();
+    let mut scalar = Vec::new();
+    for _ in 0..3 {
+        let mut sums = (vec![Vec3::zeros(); q.len()], vec![Vec3::zeros(); q.len()]);
+        for list in &mut lists {
+            evaluate(ff.as_ref(), &mut q, list, 1e-5, true);
+            for x in 0..q.len() {
+                sums.0[x] += q.f[x];
+                sums.1[x] += q.torque[x];
+            }
+        }
+        scalar.push(sums);
+    }
+    assert_eq!(selected.0, scalar, "packed and scalar forces");
+    let histories: Vec<Vec<f64>> = lists.iter().map(|l| l.history(0).to_vec()).collect();
+    assert_eq!(selected.1, histories, "packed and scalar histories");
     let touching = selected.2.expect("recorded");
     let pattern = (0..CENTRES * PARTNERS).map(|e| (e % PARTNERS).is_multiple_of(2));
     assert_eq!(touching, pattern.collect::<Vec<_>>());

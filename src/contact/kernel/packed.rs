@@ -40,14 +40,15 @@ pub(super) struct PackedOut {
 }
 
 impl PackedOut {
-    /// Adds the lanes' contributions to `sink` in lane order (i's, then j's) and records
-    /// whether each touches (if recorded); returns how many touch.
+    /// Adds the lanes' contributions to `sink` in lane order (i's through `owner`, then
+    /// j's) and records whether each touches (if recorded); returns how many touch.
     #[inline(always)]
     pub(super) fn add_to(
         &self,
         sink: &mut Sink,
         lanes: &LanePairs,
         mut touching: Option<&mut [bool]>,
+        owner: &mut OwnerSums,
     ) -> usize {
         let mut interacting = 0;
         for l in 0..LANES {
@@ -59,10 +60,50 @@ impl PackedOut {
             }
             interacting += 1;
             let lane = |v: &[[f64; LANES]; 3]| Vec3::new(v[0][l], v[1][l], v[2][l]);
-            sink.add(lanes.is[l], lane(&self.fi), lane(&self.ti));
+            owner.add(sink, lanes.is[l], lane(&self.fi), lane(&self.ti));
             sink.add(lanes.js[l], lane(&self.fj), lane(&self.tj));
         }
         interacting
+    }
+}
+
+/// The force and torque sums of the owner of the last packed lanes, held in registers
+/// while consecutive lanes (of one group or the next) share their owner and stored when it
+/// changes ([`OwnerSums::flush`] before anything else adds to the sink): each particle gets
+/// the same additions in the same order as lane by lane (a lane's partner is never its
+/// owner, so none of the partners' additions comes between), without a store and reload
+/// per lane. Only for an owner the sink keeps in place; the others go through
+/// [`Sink::add`].
+#[derive(Default)]
+pub(super) struct OwnerSums(Option<(usize, Vec3, Vec3)>);
+
+impl OwnerSums {
+    /// Adds one contribution to owner i.
+    #[inline(always)]
+    fn add(&mut self, sink: &mut Sink, i: usize, f: Vec3, torque: Vec3) {
+        match &mut self.0 {
+            Some((owner, sf, st)) if *owner == i => {
+                *sf += f;
+                *st += torque;
+            }
+            _ => {
+                self.flush(sink);
+                if sink.in_place(i) {
+                    let (sf, st) = sink.get(i);
+                    self.0 = Some((i, sf + f, st + torque));
+                } else {
+                    sink.add(i, f, torque);
+                }
+            }
+        }
+    }
+
+    /// Stores the held sums.
+    #[inline(always)]
+    pub(super) fn flush(&mut self, sink: &mut Sink) {
+        if let Some((owner, f, torque)) = self.0.take() {
+            sink.set(owner, f, torque);
+        }
     }
 }
 
