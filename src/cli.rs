@@ -81,6 +81,31 @@ pub fn normalise(args: Vec<OsString>) -> Vec<OsString> {
 
 /// Runs wetdem with these arguments (including the program name); returns the exit status.
 pub fn main(args: Vec<OsString>) -> i32 {
+    on_pool_worker(|| main_in_pool(args))
+}
+
+/// The stack of the thread that runs the deck: that of a program's main thread on Linux
+/// (8 MiB), which the deck parser's recursion may use.
+const MAIN_STACK: usize = 8 << 20;
+
+/// Runs `f` on a worker of a new rayon pool of the default size (`RAYON_NUM_THREADS`, else
+/// one thread per core), or on this thread if no pool can be made. The run loop's parallel
+/// passes then start from a worker, which takes a share of the work and waits for the
+/// others without sleeping, instead of handing the pass to the pool and blocking until it
+/// is woken up: on two cores a tenth of the context switches, and dense 10k on two
+/// threads 16 % faster (docs/performance.md, round of 2026-12-23, third).
+fn on_pool_worker<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    match rayon::ThreadPoolBuilder::new()
+        .stack_size(MAIN_STACK)
+        .build()
+    {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
+    }
+}
+
+/// [`main`] on the thread that runs the deck.
+fn main_in_pool(args: Vec<OsString>) -> i32 {
     let matches = match command().try_get_matches_from(normalise(args)) {
         Ok(m) => m,
         Err(e) => {
@@ -218,4 +243,20 @@ pub fn help_text() -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::on_pool_worker;
+
+    /// The deck runs on a worker of a pool as large as the one it would otherwise hand its
+    /// passes to, so the passes split the work the same way (and give the same bits).
+    #[test]
+    fn the_deck_runs_on_a_worker_of_a_pool_of_the_default_size() {
+        let outside = rayon::current_num_threads();
+        let (worker, threads) =
+            on_pool_worker(|| (rayon::current_thread_index(), rayon::current_num_threads()));
+        assert!(worker.is_some(), "the deck ran outside the pool");
+        assert_eq!(threads, outside);
+    }
 }
