@@ -169,7 +169,7 @@ fn one_and_two_threads_agree_on_a_sparse_bed_through_the_selecting_pair_loop() {
 /// A flat dense bed, 32 x 32 FCC cells wide and 2 high (8192 particles, the per-particle
 /// loops' threshold): its lowest layer, 2 x 32 x 32 = 2048 particles at z = 0.7 mm, touches
 /// the floor (the next layer, 1.4 mm higher, is beyond the skin), enough near particles
-/// for the wall pass's blocks (1024 each, `WALL_BLOCK` in `contact::kernel`).
+/// for the wall pass's blocks (at least 128 each, `WALL_BLOCK` in `contact::kernel`).
 #[test]
 fn one_and_two_threads_agree_on_a_wall_pass_in_blocks() {
     check(&deck_of_block(0.0896, 0.0056, DENSE), "8192");

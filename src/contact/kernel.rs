@@ -43,9 +43,11 @@ const SELECTED_ENTRY_COST: usize = 8;
 const PARALLEL_MIN_INTERACTING_PER_PARTICLE: usize = 4;
 
 /// Near particles per block of a wall pass on several threads, at least: a wall with
-/// fewer runs serially (each near particle costs tens of nanoseconds, a block's wake-up
-/// some microseconds).
-const WALL_BLOCK: usize = 1024;
+/// fewer runs serially. Each near particle costs about 40 ns (dense), handing a block to
+/// the other thread a microsecond or two (the deck runs on a pool worker, see
+/// `cli::on_pool_worker`), so a face of the dense deck at 10k (about 400 near) pays on
+/// two threads.
+const WALL_BLOCK: usize = 128;
 
 /// The force and torque rows of particles `first..` that a block of a wall pass adds into.
 struct WallSink<'a> {

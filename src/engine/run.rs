@@ -25,10 +25,12 @@
 use super::domain::Boundary;
 use super::fix::{Message, Stages, StepContext, VariableSource};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
-use super::parallel::worth_threads;
+use super::parallel::{worth_threads, BLOCK};
+use super::particles::Vec3;
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
 use crate::deck::diagnostic::{Diagnostic, Severity};
+use rayon::prelude::*;
 use std::time::{Duration, Instant};
 
 /// `pair_style gran ...`: the model line, and once a run has set it up, its force field and
@@ -188,11 +190,7 @@ impl Simulation {
             self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
             self.pre_exchange(out, vars)?;
             let t = Instant::now();
-            let threads = worth_threads(
-                self.particles.len(),
-                self.pair.as_ref().and_then(|p| p.field.as_deref()),
-                self.pair.as_ref().and_then(|p| p.list.as_ref()),
-            );
+            let threads = self.particle_threads();
             match self
                 .neighbor_state
                 .check(&self.neighbor, &self.particles, threads)
@@ -440,7 +438,8 @@ impl Simulation {
         Ok(())
     }
 
-    /// Clears forces and torques, lets the pre-force fixes act, and adds the pair forces.
+    /// Clears forces and torques (in blocks on the threads when [`worth_threads`] says so),
+    /// lets the pre-force fixes act, and adds the pair forces.
     fn forces(
         &mut self,
         setup: bool,
@@ -448,11 +447,18 @@ impl Simulation {
         vars: &dyn VariableSource,
         timings: &mut Timings,
     ) -> Result<(), Diagnostic> {
-        for f in &mut self.particles.f {
-            *f = super::particles::Vec3::zeros();
-        }
-        for t in &mut self.particles.torque {
-            *t = super::particles::Vec3::zeros();
+        let threads = self.particle_threads();
+        let p = &mut self.particles;
+        let zero = |f: &mut [Vec3], torque: &mut [Vec3]| {
+            f.fill(Vec3::zeros());
+            torque.fill(Vec3::zeros());
+        };
+        if threads {
+            (p.f.par_chunks_mut(BLOCK), p.torque.par_chunks_mut(BLOCK))
+                .into_par_iter()
+                .for_each(|(f, torque)| zero(f, torque));
+        } else {
+            zero(&mut p.f, &mut p.torque);
         }
         self.stage(Stages::PRE_FORCE, setup, out, vars)?;
         let t = Instant::now();
@@ -467,6 +473,15 @@ impl Simulation {
         }
         timings.pair += t.elapsed();
         Ok(())
+    }
+
+    /// [`worth_threads`] for this step's particles and pair list.
+    fn particle_threads(&self) -> bool {
+        worth_threads(
+            self.particles.len(),
+            self.pair.as_ref().and_then(|p| p.field.as_deref()),
+            self.pair.as_ref().and_then(|p| p.list.as_ref()),
+        )
     }
 
     /// Calls every fix that acts in `stage`, in definition order; `Stages::NONE` in set-up
