@@ -54,9 +54,12 @@ impl EasoPass {
     /// (zero if no liquid model created it).
     fn begin(particles: &Particles) -> Self {
         let content = particles.properties.get(LIQUID_CONTENT).map(|c| &c.values);
-        let film = (particles.radius.iter().enumerate())
-            .map(|(i, &r)| film_volume(r, content.map_or(0.0, |c| c[i])))
-            .collect();
+        let radius = particles.radius.iter();
+        // Zipped, not indexed: the loop then has no bounds checks and runs four-wide.
+        let film = match content {
+            Some(c) => radius.zip(c).map(|(&r, &c)| film_volume(r, c)).collect(),
+            None => radius.map(|&r| film_volume(r, 0.0)).collect(),
+        };
         EasoPass {
             film,
             inv_radius: particles.radius.iter().map(|&r| 1.0 / r).collect(),
