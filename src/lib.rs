@@ -14,8 +14,15 @@ pub mod deck;
 pub mod engine;
 pub mod evaporation;
 pub mod fixes;
+#[cfg(target_os = "linux")]
+pub mod huge_pages;
 pub mod liquid;
 pub mod output;
 pub mod regions;
 pub mod registry;
 pub mod session;
+
+/// Large blocks on transparent huge pages ([`huge_pages`]).
+#[cfg(target_os = "linux")]
+#[global_allocator]
+static ALLOCATOR: huge_pages::HugePages = huge_pages::HugePages;

@@ -55,13 +55,9 @@ impl Compute for ContactAtom {
             .as_ref()
             .and_then(|s| s.list.as_ref())
             .filter(|l| l.owners() == p.len() && sim.neighbor_state.covers(&sim.neighbor, p));
-        let pairs: Vec<(usize, usize)> = match list {
-            Some(l) => (0..p.len())
-                .flat_map(|i| l.partners_of(i).iter().map(move |&j| (i, j as usize)))
-                .collect(),
-            None => find_pairs(p, domain, &sim.neighbor, 1.0).pairs().collect(),
-        };
-        for (i, j) in pairs {
+        // Each candidate pair is tested where the list holds it, without collecting the
+        // pairs first (a dense bed of 1M particles has 6M entries: 96 MB of index pairs).
+        let mut tally = |i: usize, j: usize| {
             let d = pair_delta(domain, &p.x[i], &p.x[j]);
             let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
             let radsum = p.radius[i] + p.radius[j];
@@ -69,6 +65,18 @@ impl Compute for ContactAtom {
                 count[i] += 1.0;
                 count[j] += 1.0;
             }
+        };
+        match list {
+            Some(l) => {
+                for i in 0..p.len() {
+                    for &j in l.partners_of(i) {
+                        tally(i, j as usize);
+                    }
+                }
+            }
+            None => find_pairs(p, domain, &sim.neighbor, 1.0)
+                .pairs()
+                .for_each(|(i, j)| tally(i, j)),
         }
         for (i, c) in count.iter_mut().enumerate() {
             if p.mask[i] & self.group_bit == 0 {
