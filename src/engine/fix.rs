@@ -187,6 +187,20 @@ pub trait Fix: Send {
     /// Second half of the step.
     fn final_integrate(&mut self, _ctx: &mut StepContext) {}
 
+    /// This step's [`Fix::final_integrate`] and the next step's [`Fix::initial_integrate`]
+    /// in one pass over the particles, with results bit for bit those of the two calls;
+    /// with `clear`, the pass also zeroes every particle's force and torque after their
+    /// last use, which the next step's force pass then skips. Returns whether it did (the
+    /// default does nothing and returns false; the run loop then calls `final_integrate`).
+    ///
+    /// The run loop asks only a fix that is the only one to act in both stages, when no
+    /// other fix and no output acts in between (no end-of-step fixes, no output due, not
+    /// the run's last step), and asks for `clear` only when no fix acts between the pass
+    /// and the next force pass either (post-integrate or pre-exchange fixes).
+    fn final_and_next_initial_integrate(&mut self, _ctx: &mut StepContext, _clear: bool) -> bool {
+        false
+    }
+
     /// After the step.
     fn end_of_step(&mut self, _ctx: &mut StepContext) {}
 

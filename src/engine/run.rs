@@ -184,9 +184,15 @@ impl Simulation {
         // build, set-up forces and first output are not timed steps (a dense deck of 1M
         // particles spends over a second there).
         let loop_started = Instant::now();
+        let ahead = self.integrator_ahead();
+        // What the last step's pass did of this one: its initial integration, and whether
+        // it cleared the forces too.
+        let mut done_ahead: Option<bool> = None;
         for k in 0..options.steps {
             self.step += 1;
-            self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
+            if done_ahead.is_none() {
+                self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
+            }
             self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
             self.pre_exchange(out, vars)?;
             let t = Instant::now();
@@ -207,11 +213,20 @@ impl Simulation {
                 }
             }
             timings.neigh += t.elapsed();
-            self.forces(false, out, vars, timings)?;
+            let cleared = done_ahead == Some(true);
+            self.forces(false, !cleared, out, vars, timings)?;
             self.stage(Stages::POST_FORCE, false, out, vars)?;
-            self.stage(Stages::FINAL_INTEGRATE, false, out, vars)?;
-            self.stage(Stages::END_OF_STEP, false, out, vars)?;
             let last = k + 1 == options.steps;
+            done_ahead = None;
+            if let Some((fix, clear)) = ahead.filter(|_| !last && !out.due(self, last)) {
+                if self.integrate_ahead(fix, clear, out)? {
+                    done_ahead = Some(clear);
+                }
+            }
+            if done_ahead.is_none() {
+                self.stage(Stages::FINAL_INTEGRATE, false, out, vars)?;
+            }
+            self.stage(Stages::END_OF_STEP, false, out, vars)?;
             if out.due(self, last) {
                 let t = Instant::now();
                 out.write(self, false, last)?;
@@ -262,7 +277,7 @@ impl Simulation {
             out.warn(warning);
         }
         // Set-up time is not reported (see `run_inner`).
-        self.forces(true, out, vars, &mut Timings::default())?;
+        self.forces(true, true, out, vars, &mut Timings::default())?;
         self.stage(Stages::NONE, true, out, vars)?;
         out.write(self, true, false)?;
         Ok(())
@@ -438,11 +453,13 @@ impl Simulation {
         Ok(())
     }
 
-    /// Clears forces and torques (in blocks on the threads when [`worth_threads`] says so),
+    /// Clears forces and torques with `clear` (in blocks on the threads when
+    /// [`worth_threads`] says so; the integration pass of the step before may have done it),
     /// lets the pre-force fixes act, and adds the pair forces.
     fn forces(
         &mut self,
         setup: bool,
+        clear: bool,
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
         timings: &mut Timings,
@@ -453,11 +470,11 @@ impl Simulation {
             f.fill(Vec3::zeros());
             torque.fill(Vec3::zeros());
         };
-        if threads {
+        if clear && threads {
             (p.f.par_chunks_mut(BLOCK), p.torque.par_chunks_mut(BLOCK))
                 .into_par_iter()
                 .for_each(|(f, torque)| zero(f, torque));
-        } else {
+        } else if clear {
             zero(&mut p.f, &mut p.torque);
         }
         self.stage(Stages::PRE_FORCE, setup, out, vars)?;
@@ -499,11 +516,7 @@ impl Simulation {
         if !all && !self.fixes.iter().any(|f| f.stages().contains(stage)) {
             return Ok(false);
         }
-        // The cutoff of the last neighbour build: walls use it until the next one, as in
-        // LIGGGHTS, and it is not rescanned from the radii at every stage of every step.
-        let cut = self.neighbor_state.cut_neigh_max;
-        let mut warnings = Vec::new();
-        let mut messages = Vec::new();
+        let mut said = Said::default();
         let mut reneighbor = false;
         for k in 0..self.fixes.len() {
             if !all && !self.fixes[k].stages().contains(stage) {
@@ -512,52 +525,100 @@ impl Simulation {
             if stage == Stages::PRE_FORCE {
                 self.evaluate_variables(k, setup, vars)?;
             }
-            let fix = &mut self.fixes[k];
-            let mut ctx = StepContext {
-                particles: &mut self.particles,
-                domain: self.domain.as_ref().expect("checked by run"),
-                properties: &self.global_properties,
-                ntypes: self.ntypes,
-                dt: self.dt,
-                step: self.step,
-                setup,
-                units_si: self.units == super::Units::Si,
-                cut_neigh_max: cut,
-                skin: self.neighbor.skin,
-                neighbor_generation: self.neighbor_state.generation,
-                pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
-                pairs: self.pair.as_ref().and_then(|p| p.list.as_ref()),
-                warnings: &mut warnings,
-                messages: &mut messages,
-            };
-            if all {
-                fix.setup(&mut ctx);
-            } else if stage == Stages::INITIAL_INTEGRATE {
-                fix.initial_integrate(&mut ctx);
-            } else if stage == Stages::POST_INTEGRATE {
-                fix.post_integrate(&mut ctx);
-            } else if stage == Stages::PRE_FORCE {
-                fix.pre_force(&mut ctx);
-            } else if stage == Stages::PRE_EXCHANGE {
-                reneighbor |= fix.pre_exchange(&mut ctx);
-            } else if stage == Stages::POST_FORCE {
-                fix.post_force(&mut ctx);
-            } else if stage == Stages::FINAL_INTEGRATE {
-                fix.final_integrate(&mut ctx);
-            } else {
-                fix.end_of_step(&mut ctx);
-            }
+            reneighbor |= self.call_fix(k, setup, &mut said, |fix, ctx| {
+                if all {
+                    fix.setup(ctx);
+                } else if stage == Stages::INITIAL_INTEGRATE {
+                    fix.initial_integrate(ctx);
+                } else if stage == Stages::POST_INTEGRATE {
+                    fix.post_integrate(ctx);
+                } else if stage == Stages::PRE_FORCE {
+                    fix.pre_force(ctx);
+                } else if stage == Stages::PRE_EXCHANGE {
+                    return fix.pre_exchange(ctx);
+                } else if stage == Stages::POST_FORCE {
+                    fix.post_force(ctx);
+                } else if stage == Stages::FINAL_INTEGRATE {
+                    fix.final_integrate(ctx);
+                } else {
+                    fix.end_of_step(ctx);
+                }
+                false
+            });
         }
-        for m in messages {
-            out.message(&m);
-        }
-        for w in warnings {
-            if w.severity == Severity::Error {
-                return Err(w);
-            }
-            out.warn(w);
-        }
+        said.report(out)?;
         Ok(reneighbor)
+    }
+
+    /// The fix that may do one step's final_integrate and the next one's
+    /// initial_integrate in one pass ([`super::fix::Fix::final_and_next_initial_integrate`]),
+    /// and whether that pass may also clear the forces: the only fix acting in both stages,
+    /// when no fix acts at the end of a step (nor, for clearing, between the integration
+    /// and the force pass: post-integrate and pre-exchange fixes).
+    fn integrator_ahead(&self) -> Option<(usize, bool)> {
+        let acting = |stage| {
+            self.fixes
+                .iter()
+                .filter(move |f| f.stages().contains(stage))
+        };
+        let both = Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE;
+        let (first, second) = (
+            acting(Stages::INITIAL_INTEGRATE),
+            acting(Stages::FINAL_INTEGRATE),
+        );
+        if first.count() != 1 || second.count() != 1 || acting(Stages::END_OF_STEP).count() > 0 {
+            return None;
+        }
+        let k = self.fixes.iter().position(|f| f.stages().contains(both))?;
+        let clear =
+            acting(Stages::POST_INTEGRATE).count() + acting(Stages::PRE_EXCHANGE).count() == 0;
+        Some((k, clear))
+    }
+
+    /// Fix `k`'s final_integrate of this step and initial_integrate of the next in one
+    /// pass, forces cleared with `clear`; returns whether the fix did it.
+    fn integrate_ahead(
+        &mut self,
+        k: usize,
+        clear: bool,
+        out: &mut dyn RunOutput,
+    ) -> Result<bool, Diagnostic> {
+        let mut said = Said::default();
+        let done = self.call_fix(k, false, &mut said, |fix, ctx| {
+            fix.final_and_next_initial_integrate(ctx, clear)
+        });
+        said.report(out)?;
+        Ok(done)
+    }
+
+    /// Calls `call` with fix `k` and a context of this step, collecting what it says.
+    fn call_fix(
+        &mut self,
+        k: usize,
+        setup: bool,
+        said: &mut Said,
+        call: impl FnOnce(&mut dyn super::fix::Fix, &mut StepContext) -> bool,
+    ) -> bool {
+        let mut ctx = StepContext {
+            particles: &mut self.particles,
+            domain: self.domain.as_ref().expect("checked by run"),
+            properties: &self.global_properties,
+            ntypes: self.ntypes,
+            dt: self.dt,
+            step: self.step,
+            setup,
+            units_si: self.units == super::Units::Si,
+            // The cutoff of the last neighbour build: walls use it until the next one, as
+            // in LIGGGHTS, and it is not rescanned from the radii at every stage.
+            cut_neigh_max: self.neighbor_state.cut_neigh_max,
+            skin: self.neighbor.skin,
+            neighbor_generation: self.neighbor_state.generation,
+            pair: self.pair.as_ref().and_then(|p| p.field.as_deref()),
+            pairs: self.pair.as_ref().and_then(|p| p.list.as_ref()),
+            warnings: &mut said.warnings,
+            messages: &mut said.messages,
+        };
+        call(self.fixes[k].as_mut(), &mut ctx)
     }
 
     /// Evaluates the variables fix `k` reads at this step and hands it their values.
@@ -628,6 +689,29 @@ impl Simulation {
 }
 
 /// An error a fix reported, naming the fix.
+/// What fixes said during a stage, reported after it.
+#[derive(Default)]
+struct Said {
+    warnings: Vec<Diagnostic>,
+    messages: Vec<Message>,
+}
+
+impl Said {
+    /// Prints the messages and warnings; an error among them stops the run.
+    fn report(self, out: &mut dyn RunOutput) -> Result<(), Diagnostic> {
+        for m in self.messages {
+            out.message(&m);
+        }
+        for w in self.warnings {
+            if w.severity == Severity::Error {
+                return Err(w);
+            }
+            out.warn(w);
+        }
+        Ok(())
+    }
+}
+
 fn fix_error(fix: &dyn super::fix::Fix, message: &str) -> Diagnostic {
     Diagnostic::error(format!("fix {} ({}): {message}", fix.id(), fix.style()))
 }

@@ -4,7 +4,10 @@
 //! first half: `v += (dtf/m) f`, `x += dt v`, `omega += (dtf/0.4)/(R^2 m) T`;
 //! second half: `v += (dtf/m) f`, `omega += (dtf/0.4)/(R^2 m) T`.
 //! The operation order is LIGGGHTS's (docs/dev/liggghts-behaviour.md, 7.1), so that results
-//! agree bit for bit.
+//! agree bit for bit. When nothing acts between one step's second half and the next step's
+//! first, the run loop has both done in one pass over the particles
+//! ([`Fix::final_and_next_initial_integrate`]): the same operations on each number in the
+//! same order, one stream over the columns instead of two.
 
 use super::FixHeader;
 use crate::contact::real::{per_component, Real, F4, LANES};
@@ -35,17 +38,17 @@ pub fn new(_: &mut Simulation, h: &FixHeader, a: Args) -> DeckResult<Box<dyn Fix
 }
 
 impl NveSphere {
-    /// Half kick of v and omega; with `drift`, also the full position update in between.
-    /// Each particle's update is independent of the others, so the blocks may run on
-    /// several threads ([`crate::engine::parallel`]) with the same results.
-    fn kick(&self, ctx: &mut StepContext, drift: bool) {
+    /// The half steps `half` of every particle of the group. Each particle's update is
+    /// independent of the others, so the blocks may run on several threads
+    /// ([`crate::engine::parallel`]) with the same results.
+    fn kick(&self, ctx: &mut StepContext, half: Half) {
         let dtf = 0.5 * ctx.dt;
         let k = Kick {
             group_bit: self.group_bit,
             dtf,
             dtfrot: dtf / SPHERE_INERTIA,
             dt: ctx.dt,
-            drift,
+            half,
         };
         let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
@@ -54,8 +57,8 @@ impl NveSphere {
             mask: &p.mask[..n],
             mass: &p.mass[..n],
             radius: &p.radius[..n],
-            f: &p.f[..n],
-            torque: &p.torque[..n],
+            f: &mut p.f[..n],
+            torque: &mut p.torque[..n],
             x: &mut p.x[..n],
             v: &mut p.v[..n],
             omega: &mut p.omega[..n],
@@ -68,14 +71,14 @@ impl NveSphere {
     }
 }
 
-/// The columns a half step reads and writes, cut to one block of particles (all of one
-/// length).
+/// The columns a half step reads and writes (the forces and torques only to zero them,
+/// [`Half::FinalThenInitial`]), cut to one block of particles (all of one length).
 struct Block<'a> {
     mask: &'a [u32],
     mass: &'a [f64],
     radius: &'a [f64],
-    f: &'a [Vec3],
-    torque: &'a [Vec3],
+    f: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
     x: &'a mut [Vec3],
     v: &'a mut [Vec3],
     omega: &'a mut [Vec3],
@@ -88,8 +91,8 @@ impl<'a> Block<'a> {
             self.mask.par_chunks(BLOCK),
             self.mass.par_chunks(BLOCK),
             self.radius.par_chunks(BLOCK),
-            self.f.par_chunks(BLOCK),
-            self.torque.par_chunks(BLOCK),
+            self.f.par_chunks_mut(BLOCK),
+            self.torque.par_chunks_mut(BLOCK),
             self.x.par_chunks_mut(BLOCK),
             self.v.par_chunks_mut(BLOCK),
             self.omega.par_chunks_mut(BLOCK),
@@ -108,7 +111,41 @@ impl<'a> Block<'a> {
     }
 }
 
-/// The coefficients of one half step.
+/// Which half steps a pass does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Half {
+    /// The first: `v += (dtf/m) f`, `x += dt v`, `omega += (dtf/0.4)/(R^2 m) T`.
+    Initial,
+    /// The second: `v += (dtf/m) f`, `omega += (dtf/0.4)/(R^2 m) T`.
+    Final,
+    /// The second half of one step and the first of the next, whose forces and torques are
+    /// the same: each value gets the operations of [`Half::Final`] then those of
+    /// [`Half::Initial`], in that order. With `clear`, every particle's force and torque
+    /// (in the group or not) is zeroed after its last use, for the next step's force pass.
+    FinalThenInitial { clear: bool },
+}
+
+impl Half {
+    /// How many half kicks v and omega get.
+    fn kicks(self) -> usize {
+        match self {
+            Half::FinalThenInitial { .. } => 2,
+            Half::Initial | Half::Final => 1,
+        }
+    }
+
+    /// Whether positions advance.
+    fn drifts(self) -> bool {
+        self != Half::Final
+    }
+
+    /// Whether forces and torques are zeroed.
+    fn clears(self) -> bool {
+        self == Half::FinalThenInitial { clear: true }
+    }
+}
+
+/// The coefficients of a pass of half steps.
 #[derive(Clone, Copy)]
 struct Kick {
     group_bit: u32,
@@ -118,14 +155,14 @@ struct Kick {
     dtfrot: f64,
     /// dt (s).
     dt: f64,
-    /// Whether positions advance too (first half).
-    drift: bool,
+    /// The half steps.
+    half: Half,
 }
 
 impl Kick {
-    /// The half step of a block of particles: four particles at a time where all four are
+    /// The half steps of a block of particles: four particles at a time where all four are
     /// in the group ([`Kick::four`]), one at a time elsewhere ([`Kick::one`]); both give
-    /// the same numbers.
+    /// the same numbers. Forces are zeroed four at a time right after their use.
     #[inline(always)]
     fn block(self, mut b: Block) {
         let n = b.mask.len();
@@ -141,20 +178,31 @@ impl Kick {
                     (&b.f[four.clone()], &b.torque[four.clone()]),
                     &mut b.x[four.clone()],
                     &mut b.v[four.clone()],
-                    &mut b.omega[four],
+                    &mut b.omega[four.clone()],
                 );
             } else {
-                for k in four {
+                for k in four.clone() {
                     self.one(k, &mut b);
                 }
             }
+            self.clear(four, &mut b);
         }
         for k in whole..n {
             self.one(k, &mut b);
         }
+        self.clear(whole..n, &mut b);
     }
 
-    /// The half step of particle `i` of the block if it is in the group.
+    /// Zeroes the forces and torques of particles `range` if this pass clears them.
+    #[inline(always)]
+    fn clear(self, range: std::ops::Range<usize>, b: &mut Block) {
+        if self.half.clears() {
+            b.f[range.clone()].fill(Vec3::zeros());
+            b.torque[range].fill(Vec3::zeros());
+        }
+    }
+
+    /// The half steps of particle `i` of the block if it is in the group.
     #[inline(always)]
     fn one(self, i: usize, b: &mut Block) {
         if b.mask[i] & self.group_bit == 0 {
@@ -164,10 +212,12 @@ impl Kick {
         let dtfm = self.dtf / m;
         let fi = b.f[i];
         let vi = &mut b.v[i];
-        vi.x += dtfm * fi.x;
-        vi.y += dtfm * fi.y;
-        vi.z += dtfm * fi.z;
-        if self.drift {
+        for _ in 0..self.half.kicks() {
+            vi.x += dtfm * fi.x;
+            vi.y += dtfm * fi.y;
+            vi.z += dtfm * fi.z;
+        }
+        if self.half.drifts() {
             let vi = b.v[i];
             let xi = &mut b.x[i];
             xi.x += self.dt * vi.x;
@@ -178,12 +228,14 @@ impl Kick {
         let dtirot = self.dtfrot / (r * r * m);
         let t = b.torque[i];
         let w = &mut b.omega[i];
-        w.x += dtirot * t.x;
-        w.y += dtirot * t.y;
-        w.z += dtirot * t.z;
+        for _ in 0..self.half.kicks() {
+            w.x += dtirot * t.x;
+            w.y += dtirot * t.y;
+            w.z += dtirot * t.z;
+        }
     }
 
-    /// The half step of four consecutive particles of the group, [`Kick::one`]'s
+    /// The half steps of four consecutive particles of the group, [`Kick::one`]'s
     /// operations on each number in the same order, four at a time: the two divisions of
     /// the four particles in one packed division each, the updates of their 12 vector
     /// components in three packed registers (components in memory order, each particle's
@@ -205,11 +257,16 @@ impl Kick {
             let old = AosFour::load(w);
             AosFour::store(w, per_component(|c| old[c] + coefficient[c] * by[c]));
         };
-        kick(v, dtfm, AosFour::load(f));
-        if self.drift {
+        let (f, torque) = (AosFour::load(f), AosFour::load(torque));
+        for _ in 0..self.half.kicks() {
+            kick(v, dtfm, f);
+        }
+        if self.half.drifts() {
             kick(x, [F4::splat(self.dt); 3], AosFour::load(v));
         }
-        kick(omega, dtirot, AosFour::load(torque));
+        for _ in 0..self.half.kicks() {
+            kick(omega, dtirot, torque);
+        }
     }
 }
 
@@ -262,11 +319,16 @@ impl Fix for NveSphere {
     }
 
     fn initial_integrate(&mut self, ctx: &mut StepContext) {
-        self.kick(ctx, true);
+        self.kick(ctx, Half::Initial);
     }
 
     fn final_integrate(&mut self, ctx: &mut StepContext) {
-        self.kick(ctx, false);
+        self.kick(ctx, Half::Final);
+    }
+
+    fn final_and_next_initial_integrate(&mut self, ctx: &mut StepContext, clear: bool) -> bool {
+        self.kick(ctx, Half::FinalThenInitial { clear });
+        true
     }
 }
 
@@ -299,44 +361,92 @@ mod tests {
         )
     }
 
-    /// Four at a time gives bit for bit what one at a time gives, with and without drift,
-    /// for blocks with members outside the group and a tail shorter than four.
+    /// The columns x, v, omega, f and torque of particles.
+    type State = [Vec<Vec3>; 5];
+
+    /// The numbers of `columns`, as bits.
+    fn bits(columns: &[Vec<Vec3>]) -> Vec<u64> {
+        columns
+            .iter()
+            .flatten()
+            .flat_map(|u| u.iter().map(|c| c.to_bits()))
+            .collect()
+    }
+
+    /// `state` after a pass of `half` over the block: four at a time (`one_by_one`
+    /// false, [`Kick::block`]) or one particle at a time ([`Kick::one`]).
+    fn pass(half: Half, mut state: State, one_by_one: bool) -> State {
+        let k = Kick {
+            group_bit: 2,
+            dtf: 0.5e-5,
+            dtfrot: 0.5e-5 / SPHERE_INERTIA,
+            dt: 1e-5,
+            half,
+        };
+        let (mask, mass, radius, _) = columns(23);
+        let [x, v, omega, f, torque] = &mut state;
+        let mut b = Block {
+            mask: &mask,
+            mass: &mass,
+            radius: &radius,
+            f,
+            torque,
+            x,
+            v,
+            omega,
+        };
+        if one_by_one {
+            for i in 0..mask.len() {
+                k.one(i, &mut b);
+            }
+            k.clear(0..mask.len(), &mut b);
+        } else {
+            k.block(b);
+        }
+        state
+    }
+
+    const HALVES: [Half; 4] = [
+        Half::Initial,
+        Half::Final,
+        Half::FinalThenInitial { clear: false },
+        Half::FinalThenInitial { clear: true },
+    ];
+
+    /// Four at a time gives bit for bit what one at a time gives, for every pass, for
+    /// blocks with members outside the group and a tail shorter than four.
     #[test]
     fn four_at_a_time_equals_one_at_a_time() {
-        for drift in [true, false] {
-            let k = Kick {
-                group_bit: 2,
-                dtf: 0.5e-5,
-                dtfrot: 0.5e-5 / SPHERE_INERTIA,
-                dt: 1e-5,
-                drift,
-            };
-            let (mask, mass, radius, [f, torque, x0, v0, w0]) = columns(23);
-            let (mut x, mut v, mut w) = (x0.clone(), v0.clone(), w0.clone());
-            let (mut xs, mut vs, mut ws) = (x0, v0, w0);
-            let block = |x, v, omega| Block {
-                mask: &mask,
-                mass: &mass,
-                radius: &radius,
-                f: &f,
-                torque: &torque,
-                x,
-                v,
-                omega,
-            };
-            k.block(block(&mut x, &mut v, &mut w));
-            let mut one_by_one = block(&mut xs, &mut vs, &mut ws);
-            for i in 0..mask.len() {
-                k.one(i, &mut one_by_one);
-            }
-            let bits = |a: &[Vec3]| -> Vec<u64> {
-                a.iter()
-                    .flat_map(|u| u.iter().map(|c| c.to_bits()))
-                    .collect()
-            };
-            assert_eq!(bits(&x), bits(&xs));
-            assert_eq!(bits(&v), bits(&vs));
-            assert_eq!(bits(&w), bits(&ws));
+        let (.., start) = columns(23);
+        for half in HALVES {
+            assert_eq!(
+                bits(&pass(half, start.clone(), false)),
+                bits(&pass(half, start.clone(), true)),
+                "{half:?}"
+            );
         }
+    }
+
+    /// One step's second half and the next one's first in one pass give bit for bit what
+    /// the two passes give; with `clear`, every force and torque is zero afterwards, also
+    /// those of the particles outside the group.
+    #[test]
+    fn fused_halves_equal_the_two_passes() {
+        let (.., start) = columns(23);
+        let two = pass(
+            Half::Initial,
+            pass(Half::Final, start.clone(), false),
+            false,
+        );
+        let fused = pass(
+            Half::FinalThenInitial { clear: false },
+            start.clone(),
+            false,
+        );
+        assert_eq!(bits(&fused), bits(&two));
+        let cleared = pass(Half::FinalThenInitial { clear: true }, start, false);
+        assert_eq!(bits(&cleared[..3]), bits(&fused[..3]));
+        assert!(cleared[3..].iter().flatten().all(|u| *u == Vec3::zeros()));
+        assert!(two[3..].iter().flatten().any(|u| *u != Vec3::zeros()));
     }
 }
