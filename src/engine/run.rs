@@ -13,6 +13,12 @@
 //! 5. fixes' final_integrate (half kick), end_of_step;
 //! 6. output when due.
 //!
+//! When one fix is the only one to integrate and nothing acts between its two halves (no
+//! end-of-step fix, no output due, not the run's last step), step 5's final_integrate and
+//! the next step's initial_integrate are one pass of that fix, bitwise the same
+//! ([`super::fix::Fix::final_and_next_initial_integrate`]; nve/sphere), which may also do
+//! step 4's clearing of the forces when no fix acts before the next force pass.
+//!
 //! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
 //! current velocities and no history update, and warns about a timestep that is large for
 //! the contact stiffness and about large initial overlaps ([`super::stability`]).
