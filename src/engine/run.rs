@@ -565,19 +565,18 @@ impl Simulation {
         let acting = |stage| {
             self.fixes
                 .iter()
-                .filter(move |f| f.stages().contains(stage))
+                .filter(|f| f.stages().contains(stage))
+                .count()
         };
-        let both = Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE;
-        let (first, second) = (
-            acting(Stages::INITIAL_INTEGRATE),
-            acting(Stages::FINAL_INTEGRATE),
-        );
-        if first.count() != 1 || second.count() != 1 || acting(Stages::END_OF_STEP).count() > 0 {
+        if acting(Stages::INITIAL_INTEGRATE) != 1
+            || acting(Stages::FINAL_INTEGRATE) != 1
+            || acting(Stages::END_OF_STEP) > 0
+        {
             return None;
         }
+        let both = Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE;
         let k = self.fixes.iter().position(|f| f.stages().contains(both))?;
-        let clear =
-            acting(Stages::POST_INTEGRATE).count() + acting(Stages::PRE_EXCHANGE).count() == 0;
+        let clear = acting(Stages::POST_INTEGRATE) + acting(Stages::PRE_EXCHANGE) == 0;
         Some((k, clear))
     }
 
