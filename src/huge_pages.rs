@@ -105,9 +105,14 @@ mod tests {
 
     /// A column of 4 MiB (this test binary uses the crate's allocator) lies in a mapping
     /// advised for huge pages: `hg` in its VmFlags, which MADV_HUGEPAGE sets whatever the
-    /// system's huge-page mode.
+    /// system's huge-page mode, on any kernel built with transparent huge pages (the
+    /// others refuse the advice, and have no /sys/kernel/mm/transparent_hugepage).
     #[test]
     fn large_blocks_are_advised_for_huge_pages() {
+        if !std::path::Path::new("/sys/kernel/mm/transparent_hugepage").exists() {
+            eprintln!("skipped: this kernel has no transparent huge pages");
+            return;
+        }
         let large = vec![0.0f64; 2 * HUGE_PAGE / 8];
         let flags = mapping_flags(large.as_ptr() as usize + HUGE_PAGE).expect("mapped");
         assert!(

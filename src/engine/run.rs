@@ -476,11 +476,13 @@ impl Simulation {
             f.fill(Vec3::zeros());
             torque.fill(Vec3::zeros());
         };
-        if clear && threads {
+        if !clear {
+            // The integration pass of the step before zeroed them.
+        } else if threads {
             (p.f.par_chunks_mut(BLOCK), p.torque.par_chunks_mut(BLOCK))
                 .into_par_iter()
                 .for_each(|(f, torque)| zero(f, torque));
-        } else if clear {
+        } else {
             zero(&mut p.f, &mut p.torque);
         }
         self.stage(Stages::PRE_FORCE, setup, out, vars)?;
@@ -693,7 +695,6 @@ impl Simulation {
     }
 }
 
-/// An error a fix reported, naming the fix.
 /// What fixes said during a stage, reported after it.
 #[derive(Default)]
 struct Said {
@@ -717,6 +718,7 @@ impl Said {
     }
 }
 
+/// An error a fix reported, naming the fix.
 fn fix_error(fix: &dyn super::fix::Fix, message: &str) -> Diagnostic {
     Diagnostic::error(format!("fix {} ({}): {message}", fix.id(), fix.style()))
 }
