@@ -88,6 +88,47 @@ struct View<'a> {
     mass: &'a [f64],
     kind: &'a [u32],
     mask: &'a [u32],
+    /// One radius and one mass for every particle, if so (set by the pair passes of the
+    /// packed path, [`Uniform::of`]).
+    uniform: Option<Uniform>,
+}
+
+/// The radius and mass every particle has (a monodisperse bed of one material) and what
+/// the packed path computes from them for every pair: `R_i + R_j`, `R* = R_i R_j / (R_i +
+/// R_j)`, `m* = m_i m_j / (m_i + m_j)` (m, kg). The same operations on the same values give
+/// the same bits, so a pass that takes these instead of gathering and combining them per
+/// pair gives the same results, reading two columns fewer per partner (dense bench deck,
+/// one thread: 3–9 % faster at 100k particles, 7–14 % at 1M, where the partners' columns
+/// come from L3 and memory; unchanged at 10k) and dividing twice fewer per four contacts.
+#[derive(Clone, Copy)]
+struct Uniform {
+    radius: f64,
+    mass: f64,
+    radsum: f64,
+    reff: f64,
+    meff: f64,
+}
+
+impl Uniform {
+    /// The common radius and mass of `radius` and `mass` (equal bit for bit), if any.
+    fn of(radius: &[f64], mass: &[f64]) -> Option<Self> {
+        let (r, m) = (*radius.first()?, *mass.first()?);
+        // Without an early exit the scan is vectorised.
+        let differs = |column: &[f64], first: f64| {
+            let bits = first.to_bits();
+            column.iter().fold(0, |acc, x| acc | (x.to_bits() ^ bits)) != 0
+        };
+        if differs(radius, r) || differs(mass, m) {
+            return None;
+        }
+        Some(Uniform {
+            radius: r,
+            mass: m,
+            radsum: r + r,
+            reff: r * r / (r + r),
+            meff: m * m / (m + m),
+        })
+    }
 }
 
 impl<'a> View<'a> {
@@ -103,6 +144,15 @@ impl<'a> View<'a> {
             mass: &p.mass[..n],
             kind: &p.kind[..n],
             mask: &p.mask[..n],
+            uniform: None,
+        }
+    }
+
+    /// This view with [`Uniform`] set if the particles have one radius and one mass.
+    fn with_uniform(self) -> Self {
+        View {
+            uniform: Uniform::of(self.radius, self.mass),
+            ..self
         }
     }
 
@@ -130,6 +180,7 @@ impl<'a> View<'a> {
             mass: &mass[..n],
             kind: &kind[..n],
             mask: &mask[..n],
+            uniform: None,
         };
         (view, &mut f[..n], &mut torque[..n])
     }
@@ -221,10 +272,12 @@ impl<'a> Sink<'a> {
         }
     }
 
-    /// This sink keeping only the particles whose home is block t of `split`.
+    /// This sink keeping only the particles whose home is block t of `split`. A particle's
+    /// home is the first block that touches it, so block 0 keeps every particle it adds to
+    /// and asks nothing per contribution.
     fn homed(self, split: &'a ThreadSplit, t: usize) -> Self {
         Sink {
-            home: Some((split, t)),
+            home: (t > 0).then_some((split, t)),
             ..self
         }
     }
@@ -365,6 +418,7 @@ where
         // Each block works in a fork of the pass's scratch, joined back in block order.
         let mut pass = self.cohesion.begin(p);
         let (view, f, torque) = View::split(p);
+        let view = self.pair_view(view);
         let (first, others) = buffers.split_first_mut().expect("one buffer per block");
         // Block t > 0 reads and writes only its home particles' rows of its copies.
         for (t, b) in others.iter_mut().enumerate() {
@@ -706,6 +760,16 @@ where
     /// (settle, N = 10 000, 3000 steps: loop time 1.44 s -> 1.09 s).
     fn selects(pairs: &PairList) -> bool {
         4 * pairs.interacting() < 3 * pairs.len()
+    }
+
+    /// `view` for a pair pass: with [`Uniform`] if this kernel has a packed path, whose
+    /// groups then take the common radius and mass.
+    fn pair_view<'a>(&self, view: View<'a>) -> View<'a> {
+        if self.packed_models().is_some() {
+            view.with_uniform()
+        } else {
+            view
+        }
     }
 
     /// Whether a force pass needs each entry's owner ([`PairList::entry_owners`], made once
@@ -1098,6 +1162,7 @@ where
         } = pairs.parts_mut(self.wants_owners(select));
         assert_eq!(history_len, Self::HISTORY_LEN);
         let (view, f, torque) = View::split(p);
+        let view = self.pair_view(view);
         let mut later = Vec::new();
         let mut sink = Sink::new(f, torque, &mut later);
         let rows = 0..offsets.len() - 1;
@@ -1272,5 +1337,30 @@ where
 
     fn notes(&self) -> Vec<String> {
         self.cohesion.notes()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Uniform;
+
+    /// One radius and one mass, bit for bit, give the pair values as a pair computes them;
+    /// any particle that differs (by one ulp, or by the sign of a zero) gives none.
+    #[test]
+    fn uniform_needs_every_radius_and_mass_equal() {
+        let (r, m) = (0.001, 1.0e-5);
+        let u = Uniform::of(&[r; 5], &[m; 5]).expect("uniform");
+        let bits = |x: f64| x.to_bits();
+        assert_eq!(bits(u.radsum), bits(r + r));
+        assert_eq!(bits(u.reff), bits(r * r / (r + r)));
+        assert_eq!(bits(u.meff), bits(m * m / (m + m)));
+        let mut radius = [r; 5];
+        radius[4] = f64::from_bits(r.to_bits() + 1);
+        assert!(Uniform::of(&radius, &[m; 5]).is_none());
+        let mut mass = [m; 5];
+        mass[0] = m * (1.0 + f64::EPSILON);
+        assert!(Uniform::of(&[r; 5], &mass).is_none());
+        assert!(Uniform::of(&[0.0, -0.0], &[m; 2]).is_none());
+        assert!(Uniform::of(&[], &[]).is_none());
     }
 }

@@ -518,9 +518,22 @@ fn missing_properties_are_named() {
 /// contacts are compared both ways (and the second block starts inside a row). Both are
 /// also compared with the scalar path alone (one list per pair), which checks the packed
 /// lanes and the order in which their sums are added.
+/// Every particle has the same radius and mass here, so the packed groups take the
+/// common `R_i + R_j`, `R*` and `m*` (`Uniform` in the kernel) while the scalar path
+/// computes them per pair.
 #[test]
 fn selecting_and_row_loops_agree_bitwise() {
-    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false);
+    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
+}
+
+/// As [`selecting_and_row_loops_agree_bitwise`] with partner k's radius `1 + k/500` times
+/// the centre's (the same density, so the masses differ too): the packed groups gather
+/// and combine each lane's radii and masses. The touching pattern is the same (partners
+/// at `1.98 R` touch, those at `2.1 R` stay apart: `R + R_k <= 2.036 R`).
+#[test]
+fn loops_agree_with_unequal_radii() {
+    let grow = |k: usize| 1.0 + k as f64 / 500.0;
+    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false, grow);
 }
 
 /// As [`selecting_and_row_loops_agree_bitwise`] with two atom types (the touching
@@ -533,7 +546,7 @@ fn selecting_and_row_loops_agree_bitwise() {
 #[test]
 fn loops_agree_with_types_frozen_partners_and_sliding() {
     let props = two_types([0.9, 0.05, 0.05, 0.05]);
-    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1);
+    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1, |_| 1.0);
 }
 
 /// Two atom types of different `Y`, `ν` and restitution per type pair, with the friction
@@ -548,13 +561,14 @@ fn two_types(mu: [f64; 4]) -> GlobalProperties {
 }
 
 /// The check of the two loops: partner `k` (0..19) of each centre has type
-/// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre)
-/// and is frozen if `frozen(k)`.
+/// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre),
+/// is frozen if `frozen(k)` and has `radius(k)` times the centre's radius.
 fn assert_pair_loops_agree(
     props: &GlobalProperties,
     ntypes: usize,
     speed: f64,
     frozen: impl Fn(usize) -> bool,
+    radius: impl Fn(usize) -> f64,
 ) {
     const FROZEN: u32 = 1 << 3;
     const CENTRES: usize = 5;
@@ -586,7 +600,7 @@ fn assert_pair_loops_agree(
                 id: 0,
                 kind: 1 + (k / 2 % ntypes) as u32,
                 x: origin + Vec3::new(d * angle.cos(), d * angle.sin(), 0.1 * r * (k % 3) as f64),
-                radius: r,
+                radius: r * radius(k),
                 density: 2500.0,
             });
             let s = speed / 0.02 * (1.0 + 0.5 * c as f64);

@@ -161,6 +161,51 @@ impl PackedForces {
     }
 }
 
+/// The radii and masses of the lanes' pairs and what a contact takes from them: `R_i`,
+/// `R_j`, `R_i + R_j`, `R* = R_i R_j / (R_i + R_j)` (m), `m_i`, `m_j` and `m* = m_i m_j /
+/// (m_i + m_j)` (kg; as `effective_mass` gives it, before frozen partners).
+struct LaneBodies {
+    radi: F4,
+    radj: F4,
+    radsum: F4,
+    reff: F4,
+    mi: F4,
+    mj: F4,
+    meff: F4,
+}
+
+impl LaneBodies {
+    /// The bodies of the pairs `(is[l], js[l])`: the view's [`super::Uniform`] values in
+    /// every lane if it has them (the same bits), else gathered and combined per lane.
+    #[inline(always)]
+    fn of(p: &View, is: &[usize; LANES], js: &[usize; LANES]) -> Self {
+        if let Some(u) = p.uniform {
+            let (radius, mass) = (F4::splat(u.radius), F4::splat(u.mass));
+            return LaneBodies {
+                radi: radius,
+                radj: radius,
+                radsum: F4::splat(u.radsum),
+                reff: F4::splat(u.reff),
+                mi: mass,
+                mj: mass,
+                meff: F4::splat(u.meff),
+            };
+        }
+        let at = |column: &[f64], xs: &[usize; LANES]| F4::from_fn(|l| column[xs[l]]);
+        let (radi, mi) = (at(p.radius, is), at(p.mass, is));
+        let (radj, mj) = (at(p.radius, js), at(p.mass, js));
+        LaneBodies {
+            radi,
+            radj,
+            radsum: radi + radj,
+            reff: radi * radj / (radi + radj),
+            mi,
+            mj,
+            meff: mi * mj / (mi + mj),
+        }
+    }
+}
+
 /// A lane's components of `v` (one array per component).
 #[inline(always)]
 fn lanes_of(v: &[F4; 3]) -> [[f64; LANES]; 3] {
@@ -267,15 +312,18 @@ where
         step: Step,
     ) -> PackedOut {
         let LanePairs { is, js, es } = lanes;
-        let at = |column: &[f64], xs: &[usize; LANES]| F4::from_fn(|l| column[xs[l]]);
-        let (radi, mi) = (at(p.radius, is), at(p.mass, is));
-        let (radj, mj) = (at(p.radius, js), at(p.mass, js));
+        let LaneBodies {
+            radi,
+            radj,
+            radsum,
+            reff,
+            mi,
+            mj,
+            mut meff,
+        } = LaneBodies::of(p, is, js);
         let PackedGeometry { d, rsq, r, rinv } = *geometry;
-        let radsum = radi + radj;
         let touch = rsq.lt(radsum * radsum);
-        let reff = radi * radj / (radi + radj);
-        // m* as `effective_mass` gives it: a frozen partner counts as infinitely heavy.
-        let mut meff = mi * mj / (mi + mj);
+        // A frozen partner counts as infinitely heavy.
         if self.frozen_bit != 0 {
             let frozen = |x: usize| p.mask[x] & self.frozen_bit != 0;
             meff = F4::select(Mask4::from_fn(|l| frozen(is[l])), mj, meff);
