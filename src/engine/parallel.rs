@@ -1,5 +1,5 @@
-//! When a loop over the particles runs on several threads: in blocks of [`BLOCK`]
-//! particles, for at least two blocks, and only in runs whose pair loop runs on the rayon
+//! When a loop over the particles runs on several threads: in blocks of [`block_len`]
+//! particles (at most [`BLOCK`]), from `2 BLOCK` particles on, and only in runs whose pair loop runs on the rayon
 //! threads ([`crate::contact::ForceField::pairs_in_parallel`]). The per-particle loops are
 //! short (tens of microseconds at 10k particles); they pay only while the pool's threads
 //! are awake, which the pair loop keeps them every step. Waking sleeping threads for them
@@ -11,8 +11,21 @@
 use super::fix::StepContext;
 use crate::contact::{ForceField, PairList};
 
-/// Particles per block.
+/// Particles per block, at most.
 pub const BLOCK: usize = 4096;
+
+/// The length of the blocks a loop over `n` particles is cut into on the rayon threads:
+/// at most [`BLOCK`], as many blocks as a multiple of the threads, all of one length (a
+/// multiple of 8, a cache line of doubles, the last block shorter). 10 192 particles on two
+/// threads are four blocks of 2552, not 4096, 4096 and 2000, of which one thread would
+/// take two and the other wait.
+pub fn block_len(n: usize) -> usize {
+    let threads = rayon::current_num_threads().max(1);
+    let rounds = n.div_ceil(threads * BLOCK).max(1);
+    n.div_ceil(threads * rounds)
+        .next_multiple_of(8)
+        .clamp(8, BLOCK)
+}
 
 /// Whether a loop over `n` particles runs on several threads, with the pair model `field`
 /// and its list `pairs`.
@@ -27,5 +40,38 @@ impl StepContext<'_> {
     /// [`worth_threads`] for the particles of this step.
     pub fn particle_threads(&self) -> bool {
         worth_threads(self.particles.len(), self.pair, self.pairs)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{block_len, BLOCK};
+
+    /// On t threads the blocks are at most `BLOCK` long and, dealt round by round, give
+    /// the threads shares that differ by at most one block; 10 192 particles on two threads
+    /// are blocks of 2552.
+    #[test]
+    fn blocks_share_the_particles_evenly() {
+        for threads in [1, 2, 3, 4] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build();
+            let pool = pool.expect("a pool");
+            for n in [1, 7, 2 * BLOCK, 10_192, 100_920, 1_000_188] {
+                let len = pool.install(|| block_len(n));
+                assert!(len <= BLOCK && len % 8 == 0, "{n} on {threads}: {len}");
+                let blocks = n.div_ceil(len);
+                let mut share = vec![0; threads];
+                for b in 0..blocks {
+                    share[b % threads] += len.min(n - b * len);
+                }
+                let (most, least) = (share.iter().max(), share.iter().min());
+                let spread = most.zip(least).map(|(a, b)| a - b).expect("threads");
+                assert!(spread <= len, "{n} on {threads}: {share:?}");
+            }
+        }
+        let two = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .expect("a pool");
+        assert_eq!(two.install(|| block_len(10_192)), 2552);
     }
 }

@@ -31,7 +31,7 @@
 use super::domain::Boundary;
 use super::fix::{Message, Stages, StepContext, VariableSource};
 use super::neighbor::{cutoff_fits, find_pairs, Check};
-use super::parallel::{worth_threads, BLOCK};
+use super::parallel::{block_len, worth_threads};
 use super::particles::Vec3;
 use super::Simulation;
 use crate::contact::{self, ForceField, ModelSpec, PairList};
@@ -479,7 +479,8 @@ impl Simulation {
         if !clear {
             // The integration pass of the step before zeroed them.
         } else if threads {
-            (p.f.par_chunks_mut(BLOCK), p.torque.par_chunks_mut(BLOCK))
+            let len = block_len(p.len());
+            (p.f.par_chunks_mut(len), p.torque.par_chunks_mut(len))
                 .into_par_iter()
                 .for_each(|(f, torque)| zero(f, torque));
         } else {

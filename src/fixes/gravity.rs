@@ -5,7 +5,7 @@ use super::FixHeader;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
-use crate::engine::parallel::BLOCK;
+use crate::engine::parallel::block_len;
 use crate::engine::particles::Vec3;
 use crate::engine::Simulation;
 use rayon::prelude::*;
@@ -97,10 +97,11 @@ impl Fix for Gravity {
             }
         };
         if threads {
+            let len = block_len(f.len());
             (
-                mask.par_chunks(BLOCK),
-                mass.par_chunks(BLOCK),
-                f.par_chunks_mut(BLOCK),
+                mask.par_chunks(len),
+                mass.par_chunks(len),
+                f.par_chunks_mut(len),
             )
                 .into_par_iter()
                 .for_each(|(mask, mass, f)| pull(mask, mass, f));

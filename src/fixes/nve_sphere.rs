@@ -14,7 +14,7 @@ use crate::contact::real::{per_component, Real, F4, LANES};
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::fix::{Fix, Stages, StepContext};
-use crate::engine::parallel::BLOCK;
+use crate::engine::parallel::block_len;
 use crate::engine::particles::{Vec3, SPHERE_INERTIA};
 use crate::engine::Simulation;
 use rayon::prelude::*;
@@ -85,17 +85,18 @@ struct Block<'a> {
 }
 
 impl<'a> Block<'a> {
-    /// The block cut into blocks of [`BLOCK`] particles, for the rayon threads.
+    /// The block cut into blocks of [`block_len`] particles, for the rayon threads.
     fn par_blocks(self) -> impl ParallelIterator<Item = Block<'a>> {
+        let len = block_len(self.mass.len());
         (
-            self.mask.par_chunks(BLOCK),
-            self.mass.par_chunks(BLOCK),
-            self.radius.par_chunks(BLOCK),
-            self.f.par_chunks_mut(BLOCK),
-            self.torque.par_chunks_mut(BLOCK),
-            self.x.par_chunks_mut(BLOCK),
-            self.v.par_chunks_mut(BLOCK),
-            self.omega.par_chunks_mut(BLOCK),
+            self.mask.par_chunks(len),
+            self.mass.par_chunks(len),
+            self.radius.par_chunks(len),
+            self.f.par_chunks_mut(len),
+            self.torque.par_chunks_mut(len),
+            self.x.par_chunks_mut(len),
+            self.v.par_chunks_mut(len),
+            self.omega.par_chunks_mut(len),
         )
             .into_par_iter()
             .map(|(mask, mass, radius, f, torque, x, v, omega)| Block {
