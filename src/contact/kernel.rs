@@ -111,6 +111,8 @@ struct Uniform {
 
 impl Uniform {
     /// The common radius and mass of `radius` and `mass` (equal bit for bit), if any.
+    /// Checked at every pair pass rather than kept: evaporation's dry solid, `set` and the
+    /// insertion fixes change radii and masses between passes.
     fn of(radius: &[f64], mass: &[f64]) -> Option<Self> {
         let (r, m) = (*radius.first()?, *mass.first()?);
         // Without an early exit the scan is vectorised.
