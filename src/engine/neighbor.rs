@@ -8,7 +8,7 @@
 //! and `every`, as LIGGGHTS decides it.
 
 use super::domain::Domain;
-use super::parallel::{block_len, BLOCK};
+use super::parallel::{blocks, BLOCK};
 use super::particles::{Particles, Vec3};
 use crate::contact::pair_list::Candidates;
 use rayon::prelude::*;
@@ -192,10 +192,8 @@ impl NeighborState {
                 (moved, finite)
             };
             let (moved, finite) = if threads {
-                let len = block_len(n);
-                (0..n.div_ceil(len))
-                    .into_par_iter()
-                    .map(|b| scan(b * len..((b + 1) * len).min(n)))
+                blocks(n)
+                    .map(scan)
                     .reduce(|| (false, true), |a, b| (a.0 | b.0, a.1 & b.1))
             } else {
                 scan(0..n)
@@ -294,7 +292,7 @@ fn stencil_runs(
 /// All pairs (i < j by index) whose centres are within `(R_i + R_j) * range + skin`, found
 /// with a cell list; periodic dimensions use the minimum image (the box must be at least
 /// twice the cutoff there, which [`cutoff_fits`] checks). From `2 BLOCK` particles the rows
-/// are searched in blocks of [`block_len`] owners on the rayon threads (a build is
+/// are searched in [`blocks`] of owners on the rayon threads (a build is
 /// milliseconds of work, worth waking the threads for; the rows are the same).
 pub fn find_pairs(
     p: &Particles,
@@ -350,13 +348,9 @@ pub fn find_pairs(
         return search.rows(0..n);
     }
     // Blocks of owners on the threads, joined in order: the same rows.
-    let len = block_len(n);
-    let blocks: Vec<Candidates> = (0..n.div_ceil(len))
-        .into_par_iter()
-        .map(|b| search.rows(b * len..((b + 1) * len).min(n)))
-        .collect();
+    let found: Vec<Candidates> = blocks(n).map(|b| search.rows(b)).collect();
     let mut pairs = Candidates::new();
-    for block in blocks {
+    for block in found {
         pairs.append(block);
     }
     pairs

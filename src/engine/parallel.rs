@@ -10,6 +10,8 @@
 
 use super::fix::StepContext;
 use crate::contact::{ForceField, PairList};
+use rayon::prelude::*;
+use std::ops::Range;
 
 /// Particles per block, at most.
 pub const BLOCK: usize = 4096;
@@ -25,6 +27,15 @@ pub fn block_len(n: usize) -> usize {
     n.div_ceil(threads * rounds)
         .next_multiple_of(8)
         .clamp(8, BLOCK)
+}
+
+/// The particle ranges of the blocks of [`block_len`] of a loop over `n` particles, in
+/// order, for the rayon threads.
+pub fn blocks(n: usize) -> impl IndexedParallelIterator<Item = Range<usize>> {
+    let len = block_len(n);
+    (0..n.div_ceil(len))
+        .into_par_iter()
+        .map(move |b| b * len..((b + 1) * len).min(n))
 }
 
 /// Whether a loop over `n` particles runs on several threads, with the pair model `field`
@@ -46,10 +57,13 @@ impl StepContext<'_> {
 #[cfg(test)]
 mod tests {
     use super::{block_len, BLOCK};
+    use rayon::prelude::*;
 
     /// On t threads the blocks are at most `BLOCK` long and, dealt round by round, give
-    /// the threads shares that differ by at most one block; 10 192 particles on two threads
-    /// are blocks of 2552.
+    /// no thread more than `n / t` particles and the rounding of its blocks to 8 (blocks
+    /// of 4096 whatever the count gave one of two threads 6096 of 10 192 particles);
+    /// 10 192 particles on two threads are blocks of 2552. [`blocks`] covers the
+    /// particles in order.
     #[test]
     fn blocks_share_the_particles_evenly() {
         for threads in [1, 2, 3, 4] {
@@ -63,9 +77,14 @@ mod tests {
                 for b in 0..blocks {
                     share[b % threads] += len.min(n - b * len);
                 }
-                let (most, least) = (share.iter().max(), share.iter().min());
-                let spread = most.zip(least).map(|(a, b)| a - b).expect("threads");
-                assert!(spread <= len, "{n} on {threads}: {share:?}");
+                let most = share.iter().max().expect("threads");
+                let bound = n.div_ceil(threads) + 8 * blocks.div_ceil(threads);
+                assert!(*most <= bound, "{n} on {threads}: {share:?}");
+                let ranges: Vec<_> = pool.install(|| super::blocks(n).collect());
+                let ends: Vec<usize> = ranges.iter().map(|r| r.end).collect();
+                let starts: Vec<usize> = ranges.iter().map(|r| r.start).collect();
+                assert_eq!((starts[0], *ends.last().expect("a block")), (0, n));
+                assert_eq!(starts[1..], ends[..ends.len() - 1]);
             }
         }
         let two = rayon::ThreadPoolBuilder::new()
