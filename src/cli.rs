@@ -154,6 +154,11 @@ fn main_in_pool(args: Vec<OsString>) -> i32 {
             return EXIT_USAGE;
         }
     }
+    if mode == Mode::Run {
+        if let Err(e) = crate::stop::install() {
+            eprintln!("warning: SIGINT and SIGTERM will end the run at once: {e}");
+        }
+    }
     let mut session = Session::new(mode, console);
     if let Some(mut vars) = matches.get_occurrences::<String>("var") {
         for occurrence in vars.by_ref() {
@@ -194,6 +199,9 @@ fn main_in_pool(args: Vec<OsString>) -> i32 {
             ));
         }
         eprintln!("{verdict}");
+    }
+    if let Some(signal) = crate::stop::requested() {
+        return signal.exit_status();
     }
     match outcome {
         Outcome::Finished => EXIT_OK,

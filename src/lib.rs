@@ -21,6 +21,7 @@ pub mod output;
 pub mod regions;
 pub mod registry;
 pub mod session;
+pub mod stop;
 
 /// Large blocks on transparent huge pages ([`huge_pages`]).
 #[cfg(target_os = "linux")]

@@ -310,6 +310,9 @@ impl Session {
             return Ok(());
         }
         self.executed += 1;
+        if let Some(signal) = crate::stop::requested() {
+            return Err(crate::stop::before_command(signal).at(words[0].loc, words[0].width));
+        }
         if self.mode == Mode::Check && self.executed > self.check_command_limit {
             self.stack.clear();
             return Err(Diagnostic::error(format!(

@@ -1,10 +1,11 @@
 //! dump hdf5: the file read back with the hdf5 crate (and, where installed, with Python's
 //! h5py and VTK's XDMF reader, which ParaView uses) holds exactly what dump custom writes
-//! for the same run; frames stay complete when a run stops or is killed.
+//! for the same run; frames stay complete when a run stops, and per-frame files when it is
+//! killed.
 
 mod common;
 
-use common::HERTZ_BOX;
+use common::{HERTZ_BOX, TWELVE_FALLING};
 use std::path::Path;
 use std::process::Command;
 
@@ -13,15 +14,7 @@ use std::process::Command;
 /// which round-trip a double exactly) and as HDF5.
 fn deck(run: &str) -> String {
     format!(
-        "{HERTZ_BOX}lattice sc 0.006
-region start block -0.009 0.009 -0.003 0.009 0.01 0.02 units box
-create_atoms 1 region start
-set atom * diameter 0.005 density 2500
-velocity all set 0.1 0 -0.2 units box
-set atom 3 omegaz 5.0
-fix g all gravity 9.81 vector 0 0 -1
-fix w all wall/gran model hertz tangential history primitive type 1 zplane 0.0
-fix i all nve/sphere
+        "{HERTZ_BOX}{TWELVE_FALLING}set atom 3 omegaz 5.0
 compute ke all ke/atom
 variable e atom id*10+0.5
 dump t all custom 2000 dump.txt id type x y z vx vy vz fx fy fz omegax omegay omegaz radius mass c_ke v_e
@@ -238,11 +231,13 @@ fn a_failed_run_leaves_a_readable_file() {
     );
 }
 
-/// A killed run: every frame the sidecar lists is complete in the file.
+/// A run killed with SIGKILL, writing one file per frame: every file the sidecar lists is
+/// complete. (With a single file HDF5 cannot promise this; src/output/dump/hdf5.rs says why.
+/// tests/stop_on_signal.rs checks the single file after SIGTERM.)
 #[test]
-fn a_killed_run_leaves_every_listed_frame_complete() {
+fn a_killed_run_leaves_every_listed_frame_file_complete() {
     let dir = tempfile::tempdir().unwrap();
-    let text = deck("run 100000000\n").replace("hdf5 2000", "hdf5 20");
+    let text = deck("run 100000000\n").replace("hdf5 2000 post/bed.h5", "hdf5 20 post/bed*.h5");
     std::fs::write(dir.path().join("in.bed"), text).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_wetdem"))
         .args(["-in", "in.bed", "-screen", "none"])
@@ -260,22 +255,23 @@ fn a_killed_run_leaves_every_listed_frame_complete() {
     child.kill().unwrap();
     child.wait().unwrap();
     let text = std::fs::read_to_string(&sidecar).unwrap();
-    let file = hdf5::File::open(dir.path().join("post/bed.h5")).unwrap();
-    let steps = file.group("steps").unwrap();
-    let paths: Vec<&str> = text
-        .split("bed.h5:")
-        .skip(1)
+    // Each frame's position reference reads `bed<step>.h5:/steps/<step>/position`.
+    let references: Vec<(&str, &str)> = text
+        .split('>')
         .filter_map(|s| s.split('<').next())
-        .filter(|p| p.ends_with("/position"))
+        .map(str::trim)
+        .filter(|r| r.ends_with("/position"))
+        .filter_map(|r| r.split_once(':'))
         .collect();
-    assert!(paths.len() >= 5, "{text}");
-    for p in paths {
-        let group = p
-            .trim_start_matches("/steps/")
-            .trim_end_matches("/position");
-        let g = steps.group(group).unwrap();
+    assert!(references.len() >= 5, "{text}");
+    for (file, group) in references {
+        let path = dir.path().join("post").join(file);
+        let file = hdf5::File::open(&path).unwrap();
+        let g = file.group(group.trim_end_matches("/position")).unwrap();
         let n: u64 = g.attr("particles").unwrap().read_scalar().unwrap();
+        assert_eq!(n, 12);
         assert_eq!(read_f64(&g, "position").len(), 3 * n as usize);
+        assert!(read_f64(&g, "position").iter().all(|x| x.is_finite()));
         assert_eq!(read_f64(&g, "c_ke").len(), n as usize);
     }
 }

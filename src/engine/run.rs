@@ -13,6 +13,9 @@
 //! 5. fixes' final_integrate (half kick), end_of_step;
 //! 6. output when due.
 //!
+//! A SIGINT or SIGTERM makes the step it arrives in the run's last: its output is written
+//! and the run stops with an error ([`crate::stop`]).
+//!
 //! When one fix is the only one to integrate and nothing acts between its two halves (no
 //! end-of-step fix, no output due, not the run's last step), step 5's final_integrate and
 //! the next step's initial_integrate are one pass of that fix, bitwise the same
@@ -222,7 +225,9 @@ impl Simulation {
             let cleared = done_ahead == Some(true);
             self.forces(false, !cleared, out, vars, timings)?;
             self.stage(Stages::POST_FORCE, false, out, vars)?;
-            let last = k + 1 == options.steps;
+            // A stop asked for by a signal makes this step the run's last (crate::stop).
+            let stop = crate::stop::requested();
+            let last = k + 1 == options.steps || stop.is_some();
             done_ahead = None;
             if let Some((fix, clear)) = ahead.filter(|_| !last && !out.due(self, last)) {
                 if self.integrate_ahead(fix, clear, out)? {
@@ -237,6 +242,14 @@ impl Simulation {
                 let t = Instant::now();
                 out.write(self, false, last)?;
                 timings.output += t.elapsed();
+            }
+            if let Some(signal) = stop {
+                return Err(crate::stop::stopped(
+                    signal,
+                    self.step,
+                    k + 1,
+                    options.steps,
+                ));
             }
         }
         timings.total = loop_started.elapsed();

@@ -84,6 +84,19 @@ pair_coeff * *
 timestep 1.0e-5
 ";
 
+/// Twelve 5 mm glass spheres on a 6 mm lattice 1-2 cm above the floor of [`HERTZ_BOX`],
+/// thrown sideways and down, under gravity, against the floor wall (`fix w`) and integrated
+/// (`fix i`): a small run in which every particle soon collides.
+pub const TWELVE_FALLING: &str = "lattice sc 0.006
+region start block -0.009 0.009 -0.003 0.009 0.01 0.02 units box
+create_atoms 1 region start
+set atom * diameter 0.005 density 2500
+velocity all set 0.1 0 -0.2 units box
+fix g all gravity 9.81 vector 0 0 -1
+fix w all wall/gran model hertz tangential history primitive type 1 zplane 0.0
+fix i all nve/sphere
+";
+
 /// The start of a granular test deck: SI units, `atom_style granular`, the box `block`
 /// (six numbers) with `boundary`, `ntypes` atom types, `neighbor SKIN bin` and
 /// `neigh_modify delay 0`, and the four material properties every granular deck needs,

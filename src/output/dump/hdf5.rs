@@ -19,9 +19,13 @@
 //! counts (insertion, deletion) independent and readable on their own.
 //!
 //! Robustness: the file is flushed after every frame and the sidecar rewritten (atomically:
-//! temporary file, then rename) only after the flush, so a run that stops — with an error,
-//! or killed — leaves a file whose frames listed in the sidecar are complete; a kill in the
-//! middle of writing a frame can lose that frame only.
+//! temporary file, then rename) only after the flush. A run that stops with an error, or on
+//! SIGINT or SIGTERM ([`crate::stop`]), closes the file: every frame is complete and listed.
+//! SIGKILL (or a power cut) gives no chance to close. One file per frame (`*`) is then safe:
+//! each file is closed before the sidecar lists it and never opened again. A single file is
+//! not: HDF5 (without SWMR, which this does not use) rewrites its group index in place at
+//! every flush, and a kill landing inside that rewrite can leave the whole file unreadable;
+//! measured, about 1 in 100 random kills of a run writing a frame every 20 steps.
 //!
 //! Files: a `*` in the name gives one HDF5 file per frame; the sidecar is named as the dump
 //! file with the `*` dropped and the extension `.xdmf` (`post/d*.h5` -> `post/d.xdmf`,
@@ -56,6 +60,8 @@ pub struct Hdf5 {
     open: Option<(String, hdf5::File)>,
     /// Every frame the sidecar lists.
     frames: Vec<FrameEntry>,
+    /// One file per frame (a `*` in the name): each is closed once its frame is written.
+    per_frame: bool,
 }
 
 /// Parses the quantity list.
@@ -70,6 +76,7 @@ pub fn new(h: &DumpHeader, a: Args, sim: &Simulation) -> DeckResult<Box<dyn Dump
         sidecar: sidecar_path(&h.file.text),
         open: None,
         frames: Vec::new(),
+        per_frame: h.file.text.contains('*'),
     }))
 }
 
@@ -307,6 +314,11 @@ impl DumpStyle for Hdf5 {
         let datasets = self
             .write_frame(&file, frame)
             .map_err(|e| format!("cannot write '{}': {e}", target.path))?;
+        if self.per_frame {
+            // Closed before the sidecar lists it: nothing writes to a listed file again.
+            drop(file);
+            self.open = None;
+        }
         let entry = FrameEntry {
             file: file_name(target.path),
             group: format!("/steps/{}", group_name(frame.step)),
