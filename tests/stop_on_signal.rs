@@ -1,6 +1,7 @@
 //! SIGTERM and SIGINT stop a run cleanly (src/stop.rs): the step in progress is finished,
 //! its thermo line written, and every output closed with complete records, whatever the
 //! moment the signal arrives; the exit status is 128 + the signal's number.
+//! Between commands the deck stops before the next one; a second signal exits at once.
 
 mod common;
 
@@ -120,4 +121,71 @@ fn sigint_stops_the_run_with_status_130() {
     let step = stop_step(&stderr, "SIGINT");
     let text = std::fs::read_to_string(dir.path().join("dump.txt")).unwrap();
     assert_eq!(text.lines().count() as i64, (step / 20 + 1) * 21);
+}
+
+/// A deck whose `create_atoms` (about 2.9 million particles) takes a second or more, then a
+/// `print`: a long command for signals to arrive in.
+const LONG_COMMAND: &str = "atom_style granular
+atom_modify map array
+boundary f f f
+units si
+region reg block 0 1 0 1 0 1 units box
+create_box 1 reg
+lattice sc 0.007
+create_atoms 1 region reg
+print done
+";
+
+/// Runs [`LONG_COMMAND`], sends `signals` SIGTERMs 100 ms apart once the log shows that
+/// `create_atoms` has started, and returns the exit status and the log.
+fn interrupt_long_command(signals: usize) -> (Option<i32>, String) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("in.big"), LONG_COMMAND).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_wetdem"))
+        .args(["-in", "in.big", "-screen", "none"])
+        .current_dir(dir.path())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let log = dir.path().join("log.wetdem");
+    let started = || std::fs::read_to_string(&log).is_ok_and(|t| t.contains("create_atoms 1"));
+    let start = std::time::Instant::now();
+    while !started() && start.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    for k in 0..signals {
+        if k > 0 {
+            std::thread::sleep(std::time::Duration::from_millis(100));
+        }
+        let kill = format!("kill -TERM {}", child.id());
+        assert!(Command::new("sh")
+            .args(["-c", &kill])
+            .status()
+            .unwrap()
+            .success());
+    }
+    let out = child.wait_with_output().unwrap();
+    (out.status.code(), std::fs::read_to_string(&log).unwrap())
+}
+
+/// A signal during a command lets it finish and stops the deck before the next one, with
+/// an error located at that command.
+#[test]
+fn a_signal_between_steps_stops_before_the_next_command() {
+    let (status, log) = interrupt_long_command(1);
+    assert_eq!(status, Some(143), "{log}");
+    assert!(log.contains("Created 2924207 atoms"), "{log}");
+    assert!(
+        log.contains("in.big:9:1: error: stopped by SIGTERM before this command"),
+        "{log}"
+    );
+    assert!(!log.lines().any(|l| l == "done"), "{log}");
+}
+
+/// A second signal ends the process at once, in the middle of the long command.
+#[test]
+fn a_second_signal_ends_the_process_at_once() {
+    let (status, log) = interrupt_long_command(2);
+    assert_eq!(status, Some(143), "{log}");
+    assert!(!log.contains("Created 2924207 atoms"), "{log}");
 }
