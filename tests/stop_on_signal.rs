@@ -7,7 +7,7 @@ mod common;
 
 use common::{HERTZ_BOX, TWELVE_FALLING};
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 
 /// Twelve spheres bouncing on the floor for ever, with thermo output, a text dump and an
 /// HDF5 dump both every 20 steps, so that a signal lands in the middle of some write.
@@ -22,27 +22,39 @@ run 100000000
     )
 }
 
-/// Runs the deck in a fresh folder, sends `signal` once the HDF5 dump lists five frames, and
-/// returns the folder, the exit status and standard error.
-fn stop_with(signal: &str) -> (tempfile::TempDir, Option<i32>, String) {
+/// Writes `text` as `in.deck` in a fresh folder, runs it there and waits (two minutes at
+/// most) until `ready` says the folder shows what the test waits for.
+fn start(text: &str, ready: impl Fn(&Path) -> bool) -> (tempfile::TempDir, Child) {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.bed"), deck()).unwrap();
+    std::fs::write(dir.path().join("in.deck"), text).unwrap();
     let child = Command::new(env!("CARGO_BIN_EXE_wetdem"))
-        .args(["-in", "in.bed", "-screen", "none"])
+        .args(["-in", "in.deck", "-screen", "none"])
         .current_dir(dir.path())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let sidecar = dir.path().join("post/bed.xdmf");
-    let start = std::time::Instant::now();
-    while listed(&sidecar) < 5 && start.elapsed().as_secs() < 120 {
-        std::thread::sleep(std::time::Duration::from_millis(20));
+    let started = std::time::Instant::now();
+    while !ready(dir.path()) && started.elapsed().as_secs() < 120 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
     }
-    let sent = Command::new("sh")
-        .args(["-c", &format!("kill -{signal} {}", child.id())])
+    (dir, child)
+}
+
+/// Sends `signal` (`TERM`, `INT`) to `child`.
+fn send(signal: &str, child: &Child) {
+    let kill = format!("kill -{signal} {}", child.id());
+    assert!(Command::new("sh")
+        .args(["-c", &kill])
         .status()
-        .unwrap();
-    assert!(sent.success());
+        .unwrap()
+        .success());
+}
+
+/// Runs the deck, sends `signal` once the HDF5 dump lists five frames, and returns the
+/// folder, the exit status and standard error.
+fn stop_with(signal: &str) -> (tempfile::TempDir, Option<i32>, String) {
+    let (dir, child) = start(&deck(), |d| listed(&d.join("post/bed.xdmf")) >= 5);
+    send(signal, &child);
     let out = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     (dir, out.status.code(), stderr)
@@ -67,7 +79,7 @@ fn sigterm_stops_the_run_with_every_output_complete() {
     let step = stop_step(&stderr, "SIGTERM");
     let run_line = deck().lines().position(|l| l.starts_with("run ")).unwrap() + 1;
     assert!(
-        stderr.contains(&format!("in.bed:{run_line}:1:")),
+        stderr.contains(&format!("in.deck:{run_line}:1:")),
         "{stderr}"
     );
 
@@ -139,33 +151,16 @@ print done
 /// Runs [`LONG_COMMAND`], sends `signals` SIGTERMs 100 ms apart once the log shows that
 /// `create_atoms` has started, and returns the exit status and the log.
 fn interrupt_long_command(signals: usize) -> (Option<i32>, String) {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.big"), LONG_COMMAND).unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_wetdem"))
-        .args(["-in", "in.big", "-screen", "none"])
-        .current_dir(dir.path())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let log = dir.path().join("log.wetdem");
-    let started = || std::fs::read_to_string(&log).is_ok_and(|t| t.contains("create_atoms 1"));
-    let start = std::time::Instant::now();
-    while !started() && start.elapsed().as_secs() < 60 {
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
+    let log = |d: &Path| std::fs::read_to_string(d.join("log.wetdem")).unwrap_or_default();
+    let (dir, child) = start(LONG_COMMAND, |d| log(d).contains("create_atoms 1"));
     for k in 0..signals {
         if k > 0 {
             std::thread::sleep(std::time::Duration::from_millis(100));
         }
-        let kill = format!("kill -TERM {}", child.id());
-        assert!(Command::new("sh")
-            .args(["-c", &kill])
-            .status()
-            .unwrap()
-            .success());
+        send("TERM", &child);
     }
-    let out = child.wait_with_output().unwrap();
-    (out.status.code(), std::fs::read_to_string(&log).unwrap())
+    let status = child.wait_with_output().unwrap().status.code();
+    (status, log(dir.path()))
 }
 
 /// A signal during a command lets it finish and stops the deck before the next one, with
@@ -176,7 +171,7 @@ fn a_signal_between_steps_stops_before_the_next_command() {
     assert_eq!(status, Some(143), "{log}");
     assert!(log.contains("Created 2924207 atoms"), "{log}");
     assert!(
-        log.contains("in.big:9:1: error: stopped by SIGTERM before this command"),
+        log.contains("in.deck:9:1: error: stopped by SIGTERM before this command"),
         "{log}"
     );
     assert!(!log.lines().any(|l| l == "done"), "{log}");
