@@ -58,6 +58,9 @@ mod tests {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
         assert_eq!(edit_distance("", "abc"), 3);
         assert_eq!(edit_distance("same", "same"), 0);
+        assert_eq!(edit_distance("flaw", "lawn"), 2);
+        // Counted in characters, not bytes.
+        assert_eq!(edit_distance("ä", "a"), 1);
     }
 
     #[test]
