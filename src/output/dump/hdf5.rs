@@ -60,8 +60,6 @@ pub struct Hdf5 {
     open: Option<(String, hdf5::File)>,
     /// Every frame the sidecar lists.
     frames: Vec<FrameEntry>,
-    /// One file per frame (a `*` in the name): each is closed once its frame is written.
-    per_frame: bool,
 }
 
 /// Parses the quantity list.
@@ -76,7 +74,6 @@ pub fn new(h: &DumpHeader, a: Args, sim: &Simulation) -> DeckResult<Box<dyn Dump
         sidecar: sidecar_path(&h.file.text),
         open: None,
         frames: Vec::new(),
-        per_frame: h.file.text.contains('*'),
     }))
 }
 
@@ -314,7 +311,7 @@ impl DumpStyle for Hdf5 {
         let datasets = self
             .write_frame(&file, frame)
             .map_err(|e| format!("cannot write '{}': {e}", target.path))?;
-        if self.per_frame {
+        if target.per_frame {
             // Closed before the sidecar lists it: nothing writes to a listed file again.
             drop(file);
             self.open = None;

@@ -127,6 +127,9 @@ pub struct Target<'a> {
     pub path: &'a str,
     /// `dump_modify append yes`: add to an existing file instead of emptying it.
     pub append: bool,
+    /// One file per frame (a `*` in the dump's file name): no frame is written to this
+    /// path after this one.
+    pub per_frame: bool,
 }
 
 /// What rendering a frame produced.
@@ -447,6 +450,7 @@ impl Dump {
         let target = Target {
             path: &path,
             append: self.append,
+            per_frame,
         };
         let rendered = self
             .style
