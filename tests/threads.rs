@@ -137,11 +137,14 @@ fn assert_pairs_in_parallel(lines: &[String]) {
     }
 }
 
-/// Runs the bed `deck` with `atoms` particles on one and two threads and compares.
+/// Runs the bed `deck` with `atoms` particles on one, two and three threads and compares.
+/// Three blocks give the pair loop a middle block, which both keeps contributions for an
+/// earlier block's particles and receives a later block's.
 fn check(deck: &str, atoms: &str) {
     let one = thermo_lines(deck, "1");
     let two = thermo_lines(deck, "2");
     assert_eq!(one, two);
+    assert_eq!(one, thermo_lines(deck, "3"));
     assert_eq!(one[1].split_whitespace().nth(1), Some(atoms));
     assert_pairs_in_parallel(&one);
     // The deck really has contacts: the kinetic energy changes from its initial value.

@@ -11,7 +11,7 @@ use super::geometry::{
     pair_delta, ChunkGeometry, Geometry, PackedGeometry, ENTRY_CHUNK, ROW_CHUNK,
 };
 use super::normal::NormalModel;
-use super::pair_list::{ListParts, PairList, ParallelParts, ThreadSplit};
+use super::pair_list::{ListParts, PairList, ParallelParts};
 use super::real::{per_lane, LANES};
 use super::record::{Contact, Forces, WALL};
 use super::rolling::RollingModel;
@@ -38,8 +38,9 @@ const PARALLEL_MIN_PAIRS: usize = 2048;
 const SELECTED_ENTRY_COST: usize = 8;
 
 /// Passes with fewer interacting entries than one per this many particles (at the last
-/// pass) run the serial loop: the parallel loop's copies of the force columns cost in
-/// proportion to the particles, its gain in proportion to the contacts.
+/// pass) run the serial loop: the parallel loop hands work to the other threads at every
+/// pass and, at each rebuild of a selecting list, weighs every entry's distance to cut the
+/// rows; its gain is in proportion to the contacts.
 const PARALLEL_MIN_INTERACTING_PER_PARTICLE: usize = 4;
 
 /// Near particles per block of a wall pass on several threads, at least: a wall with
@@ -54,16 +55,6 @@ struct WallSink<'a> {
     f: &'a mut [Vec3],
     torque: &'a mut [Vec3],
     first: usize,
-}
-
-/// Rows per piece when the parallel pair loop copies force columns among its blocks.
-const COPY_ROWS: usize = 4096;
-
-/// `to = from` for rows of force or torque columns, in pieces on the rayon threads.
-fn copy_rows(to: &mut [Vec3], from: &[Vec3]) {
-    to.par_chunks_mut(COPY_ROWS)
-        .zip(from.par_chunks(COPY_ROWS))
-        .for_each(|(to, from)| to.copy_from_slice(from));
 }
 
 /// Time step and history mode of one force pass.
@@ -250,18 +241,22 @@ impl<'a> EntryPairs<'a> {
 }
 
 /// Where a block of rows adds its force and torque contributions: in place into `f`,
-/// `torque` for the particles it keeps (all of them, or with a [`ThreadSplit`] those whose
-/// home block it is), the others appended to `later` in order.
-struct Sink<'a> {
+/// `torque` for the particles it keeps, the others appended to `later` in order. The
+/// serial loop's sink (`SPAN` false) keeps every particle, its columns are whole and it
+/// asks nothing per contribution. A block of the parallel loop (`SPAN` true) keeps the
+/// particles of its span of a [`ThreadSplit`](super::pair_list::ThreadSplit), whose rows
+/// `f` and `torque` are (particles `first..first + f.len()`); it touches no particle
+/// beyond its span, so the particles it does not keep are those before it.
+struct Sink<'a, const SPAN: bool> {
     f: &'a mut [Vec3],
     torque: &'a mut [Vec3],
-    home: Option<(&'a ThreadSplit, usize)>,
+    first: usize,
     later: &'a mut Vec<(usize, Vec3, Vec3)>,
 }
 
-impl<'a> Sink<'a> {
-    /// A sink keeping every particle.
-    fn new(
+impl<'a> Sink<'a, false> {
+    /// The serial loop's sink, into the whole columns `f` and `torque`.
+    fn all(
         f: &'a mut [Vec3],
         torque: &'a mut [Vec3],
         later: &'a mut Vec<(usize, Vec3, Vec3)>,
@@ -269,48 +264,71 @@ impl<'a> Sink<'a> {
         Sink {
             f,
             torque,
-            home: None,
+            first: 0,
             later,
         }
     }
+}
 
-    /// This sink keeping only the particles whose home is block t of `split`. A particle's
-    /// home is the first block that touches it, so block 0 keeps every particle it adds to
-    /// and asks nothing per contribution.
-    fn homed(self, split: &'a ThreadSplit, t: usize) -> Self {
+impl<'a> Sink<'a, true> {
+    /// A block's sink keeping particles `first..first + f.len()` (`torque` as long).
+    fn span(
+        f: &'a mut [Vec3],
+        torque: &'a mut [Vec3],
+        first: usize,
+        later: &'a mut Vec<(usize, Vec3, Vec3)>,
+    ) -> Self {
         Sink {
-            home: (t > 0).then_some((split, t)),
-            ..self
+            f,
+            torque,
+            first,
+            later,
+        }
+    }
+}
+
+impl<const SPAN: bool> Sink<'_, SPAN> {
+    /// Where particle x's sums are in the columns, if kept here.
+    #[inline(always)]
+    fn row(&self, x: usize) -> Option<usize> {
+        if SPAN {
+            let k = x.wrapping_sub(self.first);
+            (k < self.f.len() && k < self.torque.len()).then_some(k)
+        } else {
+            Some(x)
         }
     }
 
     /// Whether particle x's sums are kept here.
     #[inline(always)]
     fn in_place(&self, x: usize) -> bool {
-        self.home.is_none_or(|(split, t)| split.is_home(x, t))
+        self.row(x).is_some()
     }
 
-    /// The current sums of particle x.
+    /// The current sums of particle x (kept here).
     #[inline(always)]
     fn get(&self, x: usize) -> (Vec3, Vec3) {
-        (self.f[x], self.torque[x])
+        let k = x - self.first;
+        (self.f[k], self.torque[k])
     }
 
-    /// Replaces the sums of particle x.
+    /// Replaces the sums of particle x (kept here).
     #[inline(always)]
     fn set(&mut self, x: usize, f: Vec3, torque: Vec3) {
-        self.f[x] = f;
-        self.torque[x] = torque;
+        let k = x - self.first;
+        self.f[k] = f;
+        self.torque[k] = torque;
     }
 
     /// Adds one contribution to particle x, in place or for later.
     #[inline(always)]
     fn add(&mut self, x: usize, f: Vec3, torque: Vec3) {
-        if self.in_place(x) {
-            self.f[x] += f;
-            self.torque[x] += torque;
-        } else {
-            self.later.push((x, f, torque));
+        match self.row(x) {
+            Some(k) => {
+                self.f[k] += f;
+                self.torque[k] += torque;
+            }
+            None => self.later.push((x, f, torque)),
         }
     }
 }
@@ -375,10 +393,11 @@ where
     }
 
     /// The pair loop on several threads, bitwise identical to the serial loop: the rows are
-    /// cut into one block per thread ([`ThreadSplit`]); each block runs [`Kernel::rows`] on
-    /// its own histories, adding in place to the particles whose home it is (block 0 into
-    /// the force arrays, the others into copies of them, copied back afterwards) and
-    /// keeping the rest in order, which is added once all blocks are done.
+    /// cut into one block per thread
+    /// ([`ThreadSplit`](super::pair_list::ThreadSplit)); each block runs [`Kernel::rows`] on
+    /// its own histories, adding in place to the particles of its span (its own slice of
+    /// the force columns) and keeping the rest in order, which is added once all blocks
+    /// are done.
     fn compute_pairs_parallel(
         &self,
         p: &mut Particles,
@@ -419,32 +438,22 @@ where
         assert_eq!(history_len, Self::HISTORY_LEN);
         // Each block works in a fork of the pass's scratch, joined back in block order.
         let mut pass = self.cohesion.begin(p);
-        let (view, f, torque) = View::split(p);
+        let (view, mut f, mut torque) = View::split(p);
         let view = self.pair_view(view);
-        let (first, others) = buffers.split_first_mut().expect("one buffer per block");
-        // Block t > 0 reads and writes only its home particles' rows of its copies.
-        for (t, b) in others.iter_mut().enumerate() {
-            let span = split.span(t + 1);
-            b.forces.resize(f.len(), Vec3::zeros());
-            b.torques.resize(f.len(), Vec3::zeros());
-            copy_rows(&mut b.forces[span.clone()], &f[span.clone()]);
-            copy_rows(&mut b.torques[span.clone()], &torque[span]);
-        }
-        // Block 0 adds into the force columns themselves, block t > 0 into its copies.
-        first.later.clear();
-        let mut sinks = vec![Sink::new(f, torque, &mut first.later)];
-        for b in others.iter_mut() {
-            b.later.clear();
-            sinks.push(Sink::new(&mut b.forces, &mut b.torques, &mut b.later));
-        }
-        let mut blocks = Vec::with_capacity(sinks.len());
-        for (t, sink) in sinks.into_iter().enumerate() {
+        let mut blocks = Vec::with_capacity(buffers.len());
+        for (t, b) in buffers.iter_mut().enumerate() {
             let rows = split.rows(t);
             let entries = offsets[rows.end] - offsets[rows.start];
             let (mine, rest) = state.split_at(entries, history_len);
             state = rest;
+            let span = split.span(t);
+            let (fs, f_rest) = f.split_at_mut(span.len());
+            let (ts, t_rest) = torque.split_at_mut(span.len());
+            (f, torque) = (f_rest, t_rest);
+            b.later.clear();
+            let sink = Sink::span(fs, ts, span.start, &mut b.later);
             let scratch = self.cohesion.fork(&pass);
-            blocks.push((rows, mine, sink.homed(split, t), scratch));
+            blocks.push((rows, mine, sink, scratch));
         }
         let done: Vec<(usize, C::Scratch)> = blocks
             .into_par_iter()
@@ -469,24 +478,7 @@ where
             self.cohesion.join(&mut pass, block);
         }
         let (_, f, torque) = View::split(p);
-        for (t, b) in others.iter().enumerate() {
-            let span = split.span(t + 1);
-            let (bf, bt) = (&b.forces[span.clone()], &b.torques[span.clone()]);
-            f[span.clone()]
-                .par_chunks_mut(COPY_ROWS)
-                .zip(torque[span.clone()].par_chunks_mut(COPY_ROWS))
-                .enumerate()
-                .for_each(|(c, (f, torque))| {
-                    let first = c * COPY_ROWS;
-                    for k in 0..f.len() {
-                        if split.is_home(span.start + first + k, t + 1) {
-                            f[k] = bf[first + k];
-                            torque[k] = bt[first + k];
-                        }
-                    }
-                });
-        }
-        for b in others.iter() {
+        for b in buffers.iter() {
             for &(x, df, dt) in &b.later {
                 f[x] += df;
                 torque[x] += dt;
@@ -503,7 +495,7 @@ where
     /// (needed when selecting). Returns the number of entries that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn rows(
+    fn rows<const SPAN: bool>(
         &self,
         view: &View,
         domain: &Domain,
@@ -513,7 +505,7 @@ where
         scratch: &mut C::Scratch,
         step: Step,
         select: bool,
-        sink: &mut Sink,
+        sink: &mut Sink<SPAN>,
     ) -> usize {
         if select {
             let pairs = EntryPairs::of_rows(&lists, &rows);
@@ -535,7 +527,7 @@ where
     /// [`Geometry`] is computed first (a combination without a packed path).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn rows_all(
+    fn rows_all<const SPAN: bool>(
         &self,
         view: &View,
         domain: &Domain,
@@ -545,7 +537,7 @@ where
         state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
-        sink: &mut Sink,
+        sink: &mut Sink<SPAN>,
     ) -> usize {
         let EntryState {
             history,
@@ -614,7 +606,7 @@ where
     /// sums in registers. Returns the number of entries that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn entries_across_rows(
+    fn entries_across_rows<const SPAN: bool>(
         &self,
         models: Packed,
         view: &View,
@@ -623,7 +615,7 @@ where
         state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
-        sink: &mut Sink,
+        sink: &mut Sink<SPAN>,
     ) -> usize {
         let EntryPairs { owners, partners } = pairs;
         let EntryState {
@@ -669,7 +661,7 @@ where
     /// that produced forces.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn entries_selected(
+    fn entries_selected<const SPAN: bool>(
         &self,
         view: &View,
         domain: &Domain,
@@ -677,7 +669,7 @@ where
         state: EntryState,
         scratch: &mut C::Scratch,
         step: Step,
-        sink: &mut Sink,
+        sink: &mut Sink<SPAN>,
     ) -> usize {
         let EntryPairs { owners, partners } = pairs;
         let EntryState {
@@ -1166,7 +1158,7 @@ where
         let (view, f, torque) = View::split(p);
         let view = self.pair_view(view);
         let mut later = Vec::new();
-        let mut sink = Sink::new(f, torque, &mut later);
+        let mut sink = Sink::all(f, torque, &mut later);
         let rows = 0..offsets.len() - 1;
         let lists = RowLists {
             offsets,

@@ -393,7 +393,7 @@ impl PairList {
         owners: bool,
         cost: Option<impl Fn(usize, u32) -> usize>,
     ) -> ParallelParts<'_> {
-        let threads = threads.clamp(1, ThreadSplit::MAX_BLOCKS);
+        let threads = threads.max(1);
         if self.split.as_ref().is_none_or(|s| s.threads() != threads) {
             let (offsets, partners) = (&self.offsets, &self.partners);
             let costs = cost.map(|cost| {
@@ -436,14 +436,11 @@ impl PairList {
     }
 }
 
-/// One block's buffers in the parallel force loop: the copies of the force and torque
-/// columns it adds into (blocks after the first; only the rows of the block's home
-/// particles, [`ThreadSplit::span`], are copied in and out), and the contributions it
-/// leaves for after the parallel part (particle, force, torque).
+/// One block's buffer in the parallel force loop: the contributions it leaves for after
+/// the parallel part (particle, force, torque), to particles of earlier blocks' spans
+/// ([`ThreadSplit::span`]).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct BlockBuffers {
-    pub forces: Vec<Vec3>,
-    pub torques: Vec<Vec3>,
     pub later: Vec<(usize, Vec3, Vec3)>,
 }
 
@@ -467,41 +464,39 @@ pub(crate) struct ListParts<'a> {
 pub(crate) struct ParallelParts<'a> {
     /// The list's arrays.
     pub list: ListParts<'a>,
-    /// The rows of each thread and the home thread of each particle.
+    /// The rows of each thread and the particles each keeps in place.
     pub split: &'a ThreadSplit,
     /// One buffer set per block.
     pub buffers: &'a mut [BlockBuffers],
 }
 
 /// The rows of the pair list cut into one contiguous block per thread (about equal costs,
-/// see [`PairList::parallel_parts`]), and each particle's *home* thread: the thread of the
-/// first entry it takes part in (as owner or partner).
+/// see [`PairList::parallel_parts`]), and the particles cut into one contiguous *span* per
+/// block: span t starts at the first particle after every particle the blocks before t
+/// take part in (as owner or partner), so no earlier block touches a particle of span t.
 ///
 /// In the serial loop a particle's force is the sum of its contributions in entry order.
-/// Blocks are in entry order, so a particle's contributions from its home block come first:
-/// the home thread adds them in place, in order; the later threads keep theirs in lists,
-/// which are applied after the parallel part, block after block. Every particle thus sums
-/// the same numbers in the same order as in the serial loop (bitwise equal results), and
-/// no two threads ever write the same particle.
+/// Blocks are in entry order, so the contributions to a particle of span t from block t
+/// come before those from later blocks, and no earlier block has any: block t adds them in
+/// place, in order, into its own span's rows of the force columns (disjoint slices, no
+/// copies); later blocks keep theirs in lists, which are applied after the parallel part,
+/// block after block. Every particle thus sums the same numbers in the same order as in
+/// the serial loop (bitwise equal results), and no two threads ever write the same
+/// particle. Block t touches no particle beyond its span (its partners are at most its
+/// last touched particle), so a block asks only whether a particle lies before its span.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct ThreadSplit {
     /// Row (owner) bounds: thread t has rows `rows[t]..rows[t + 1]`.
     rows: Vec<usize>,
-    /// Home thread of each particle (`u8::MAX`: in no entry).
-    home: Vec<u8>,
-    /// The particles whose home is thread t lie in `spans[t]` (empty if none).
-    spans: Vec<Range<usize>>,
+    /// Span bounds: thread t keeps particles `spans[t]..spans[t + 1]` in place.
+    spans: Vec<usize>,
 }
 
 impl ThreadSplit {
-    /// The most blocks (threads) a split has: home blocks are stored as `u8`, `u8::MAX`
-    /// marking particles in no entry.
-    pub const MAX_BLOCKS: usize = u8::MAX as usize;
-
-    /// The split of the rows `offsets` (CSR, `partners`) into `threads` blocks
-    /// (1..=[`ThreadSplit::MAX_BLOCKS`]) of about equal costs, `before[i]` being the cost of
-    /// the rows before row i (non-decreasing, one more than the rows; `offsets` itself for
-    /// equal numbers of entries).
+    /// The split of the rows `offsets` (CSR, `partners`) into `threads` blocks (at least
+    /// one) of about equal costs, `before[i]` being the cost of the rows before row i
+    /// (non-decreasing, one more than the rows; `offsets` itself for equal numbers of
+    /// entries).
     fn new(offsets: &[usize], partners: &[u32], before: &[usize], threads: usize) -> Self {
         let n = offsets.len() - 1;
         let total = before[n];
@@ -513,27 +508,17 @@ impl ThreadSplit {
             rows.push(row.min(n));
         }
         rows.push(n);
-        let mut home = vec![u8::MAX; n];
-        for t in 0..threads {
-            let tag = t as u8;
-            for i in rows[t]..rows[t + 1] {
-                for &j in &partners[offsets[i]..offsets[i + 1]] {
-                    for x in [i, j as usize] {
-                        if home[x] == u8::MAX {
-                            home[x] = tag;
-                        }
-                    }
-                }
-            }
+        // A row's partners come after its owner, so the last particle a block touches is
+        // its largest partner.
+        let mut spans = vec![0];
+        for t in 0..threads - 1 {
+            let entries = offsets[rows[t]]..offsets[rows[t + 1]];
+            let beyond = partners[entries].iter().map(|&j| j as usize + 1).max();
+            let start = *spans.last().expect("not empty");
+            spans.push(beyond.unwrap_or(0).max(start));
         }
-        let mut spans: Vec<Option<Range<usize>>> = vec![None; threads];
-        for (x, &h) in home.iter().enumerate() {
-            if let Some(span) = spans.get_mut(usize::from(h)) {
-                span.get_or_insert(x..x).end = x + 1;
-            }
-        }
-        let spans = spans.into_iter().map(Option::unwrap_or_default).collect();
-        ThreadSplit { rows, home, spans }
+        spans.push(n.max(*spans.last().expect("not empty")));
+        ThreadSplit { rows, spans }
     }
 
     /// Number of threads (blocks).
@@ -546,15 +531,9 @@ impl ThreadSplit {
         self.rows[t]..self.rows[t + 1]
     }
 
-    /// Whether particle x's contributions from block t are added in place (t is its home).
-    #[inline(always)]
-    pub fn is_home(&self, x: usize, t: usize) -> bool {
-        usize::from(self.home[x]) == t
-    }
-
-    /// The particles from the first to the last whose home is block t.
+    /// The particles whose contributions from block t are added in place (block t's span).
     pub fn span(&self, t: usize) -> Range<usize> {
-        self.spans[t].clone()
+        self.spans[t]..self.spans[t + 1]
     }
 }
 
@@ -664,20 +643,33 @@ mod tests {
     }
 
     /// Rows 0..4 with 2, 1, 2, 1 entries split in two blocks of three entries: rows 0-1 and
-    /// 2-3. A particle's home is the block of its first entry: 3 is a partner in row 0
-    /// (home 0) although its own row is in block 1; 4 first appears in row 2 (home 1); 5 is
-    /// in no entry.
+    /// 2-3. Block 0 touches particles 0 to 3 (3 is a partner in row 0 although its own row
+    /// is in block 1), so block 1's span starts at 4.
     #[test]
-    fn thread_split_balances_entries_and_homes_particles_at_their_first_entry() {
+    fn thread_split_balances_entries_and_spans_start_after_earlier_blocks() {
         let offsets = [0, 2, 3, 5, 6, 6, 6];
         let partners = [1, 3, 2, 4, 3, 4];
         let split = ThreadSplit::new(&offsets, &partners, &offsets, 2);
         assert_eq!(split.threads(), 2);
         assert_eq!((split.rows(0), split.rows(1)), (0..2, 2..6));
-        let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
-        assert_eq!(homes, [0, 0, 0, 0, 1, u8::MAX]);
-        assert_eq!((split.span(0), split.span(1)), (0..4, 4..5));
-        assert!(split.is_home(3, 0) && !split.is_home(3, 1) && split.is_home(4, 1));
+        assert_eq!((split.span(0), split.span(1)), (0..4, 4..6));
+        let one = ThreadSplit::new(&offsets, &partners, &offsets, 1);
+        assert_eq!((one.rows(0), one.span(0)), (0..6, 0..6));
+    }
+
+    /// Blocks without entries get empty spans, and spans never go back: rows 0..3 with
+    /// 1, 0, 0 entries in three blocks by cost (all of it in row 0): block 0 touches up
+    /// to particle 2, block 1 has no rows.
+    #[test]
+    fn thread_split_spans_of_empty_blocks_are_empty() {
+        let offsets = [0, 1, 1, 1];
+        let partners = [2];
+        let split = ThreadSplit::new(&offsets, &partners, &[0, 10, 10, 10], 3);
+        assert_eq!(split.threads(), 3);
+        let spans: Vec<_> = (0..3).map(|t| split.span(t)).collect();
+        let rows: Vec<_> = (0..3).map(|t| split.rows(t)).collect();
+        assert_eq!(rows, [0..1, 1..1, 1..3]);
+        assert_eq!(spans, [0..3, 3..3, 3..3]);
     }
 
     /// The same rows with a cost of 9 for the entries of particles 0 and 1 and 1 for the
@@ -693,8 +685,7 @@ mod tests {
         let cost = |i: usize, _: u32| if i < 2 { 9 } else { 1 };
         let split = list.parallel_parts(2, false, Some(cost)).split;
         assert_eq!((split.rows(0), split.rows(1)), (0..1, 1..6));
-        let homes: Vec<u8> = (0..6).map(|x| split.home[x]).collect();
-        assert_eq!(homes, [0, 0, 1, 0, 1, u8::MAX]);
+        assert_eq!((split.span(0), split.span(1)), (0..4, 4..6));
     }
 
     #[test]

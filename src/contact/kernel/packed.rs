@@ -43,9 +43,9 @@ impl PackedOut {
     /// Adds the lanes' contributions to `sink` in lane order (i's through `owner`, then
     /// j's) and records whether each touches (if recorded); returns how many touch.
     #[inline(always)]
-    pub(super) fn add_to(
+    pub(super) fn add_to<const SPAN: bool>(
         &self,
-        sink: &mut Sink,
+        sink: &mut Sink<SPAN>,
         lanes: &LanePairs,
         mut touching: Option<&mut [bool]>,
         owner: &mut OwnerSums,
@@ -80,7 +80,7 @@ pub(super) struct OwnerSums(Option<(usize, Vec3, Vec3)>);
 impl OwnerSums {
     /// Adds one contribution to owner i.
     #[inline(always)]
-    fn add(&mut self, sink: &mut Sink, i: usize, f: Vec3, torque: Vec3) {
+    fn add<const SPAN: bool>(&mut self, sink: &mut Sink<SPAN>, i: usize, f: Vec3, torque: Vec3) {
         match &mut self.0 {
             Some((owner, sf, st)) if *owner == i => {
                 *sf += f;
@@ -100,7 +100,7 @@ impl OwnerSums {
 
     /// Stores the held sums.
     #[inline(always)]
-    pub(super) fn flush(&mut self, sink: &mut Sink) {
+    pub(super) fn flush<const SPAN: bool>(&mut self, sink: &mut Sink<SPAN>) {
         if let Some((owner, f, torque)) = self.0.take() {
             sink.set(owner, f, torque);
         }
