@@ -132,7 +132,7 @@ fn index32(j: usize) -> u32 {
 }
 
 /// The granular pair list (CSR) with per-pair history.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct PairList {
     history_len: usize,
     slots: Vec<HistorySlot>,
@@ -142,6 +142,13 @@ pub struct PairList {
     /// The ID of each row's owner (particle index) at the last build.
     row_ids: Vec<i64>,
     history: Vec<f64>,
+    /// The history array of the list before the last rebuild, kept for its memory: the
+    /// next rebuild writes the new histories into it. A block above glibc's largest mmap
+    /// threshold (32 MiB: the history of a dense bed of about 240k particles) would
+    /// otherwise be unmapped when freed and its replacement mapped anew, each page zeroed
+    /// by the kernel at its first touch (0.27 s of a 0.83 s rebuild at 1M particles,
+    /// docs/performance.md, round of 2026-12-24 (fourth)); refilling it is one `memset`.
+    spare: Vec<f64>,
     /// Each entry's owner (row), made on first use after each rebuild by a force pass
     /// that selects ([`PairList::parts_mut`]); a list never selected does not keep it.
     owners: Option<Vec<u32>>,
@@ -171,6 +178,7 @@ impl PairList {
             partners: Vec::new(),
             row_ids: Vec::new(),
             history: Vec::new(),
+            spare: Vec::new(),
             owners: None,
             split: None,
             buffers: Vec::new(),
@@ -299,7 +307,9 @@ impl PairList {
         );
         let Candidates { offsets, partners } = candidates;
         let h = self.history_len;
-        let mut history = vec![0.0; partners.len() * h];
+        let mut history = std::mem::take(&mut self.spare);
+        history.clear();
+        history.resize(partners.len() * h, 0.0);
         if h > 0 && !self.history.is_empty() {
             let old_row = self.old_rows(particles);
             for i in 0..n {
@@ -339,7 +349,7 @@ impl PairList {
         self.offsets = offsets;
         self.partners = partners;
         self.row_ids.clone_from(&particles.id);
-        self.history = history;
+        self.spare = std::mem::replace(&mut self.history, history);
         if let Some(t) = self.touching.as_mut() {
             t.resize(self.partners.len(), false);
         }
@@ -617,6 +627,27 @@ mod tests {
         list.rebuild_from_pairs(&[(0, 1)], &p, &d);
         assert_eq!(find(&list, 2, 1), Some((0, false)));
         assert_eq!(list.history(0), &[-1.0, 2.0, 3.0]);
+    }
+
+    /// A rebuild writes into the array the list had before the previous rebuild, which
+    /// still holds that list's values: every entry that carries nothing must come out zero.
+    #[test]
+    fn a_rebuild_reuses_the_array_before_the_last_one_and_zeroes_it() {
+        let mut p = particles(&[0.0, 0.9, 1.8]);
+        let d = domain();
+        let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.0);
+        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        list.history_mut(0)[0] = 1.0;
+        list.history_mut(1)[0] = 2.0;
+        let first = list.history.as_ptr();
+        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        assert_eq!((list.history(0), list.history(1)), (&[1.0][..], &[2.0][..]));
+        // all particles apart: nothing is carried into the first array, which held 1 and 2
+        p.x[1].x = 5.0;
+        p.x[2].x = 9.0;
+        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        assert_eq!(list.history.as_ptr(), first, "the first array, reused");
+        assert_eq!((list.history(0), list.history(1)), (&[0.0][..], &[0.0][..]));
     }
 
     /// A pair with a deleted particle has no old entry, nor has a pair with a new one, even
