@@ -131,6 +131,15 @@ fn index32(j: usize) -> u32 {
         .unwrap_or_else(|| panic!("particle index {j} beyond the pair list's 32-bit indices"))
 }
 
+/// The smallest history array (B) a rebuild keeps for the next one: glibc's largest mmap
+/// threshold on 64-bit systems (the history of a dense bed of about 240k particles).
+/// Above it a freed block is unmapped and its replacement mapped anew, each page zeroed by
+/// the kernel at its first touch (0.27 s of a 0.83 s rebuild at 1M particles,
+/// docs/performance.md, round of 2026-12-24 (fourth)); refilling a kept array is one
+/// `memset`. Smaller blocks come back from glibc's heap without faults, and keeping them
+/// would only raise the peak (settle 50k: +1.6 MB).
+const SPARE_MIN_BYTES: usize = 32 << 20;
+
 /// The granular pair list (CSR) with per-pair history.
 #[derive(Clone, Debug)]
 pub struct PairList {
@@ -142,12 +151,9 @@ pub struct PairList {
     /// The ID of each row's owner (particle index) at the last build.
     row_ids: Vec<i64>,
     history: Vec<f64>,
-    /// The history array of the list before the last rebuild, kept for its memory: the
-    /// next rebuild writes the new histories into it. A block above glibc's largest mmap
-    /// threshold (32 MiB: the history of a dense bed of about 240k particles) would
-    /// otherwise be unmapped when freed and its replacement mapped anew, each page zeroed
-    /// by the kernel at its first touch (0.27 s of a 0.83 s rebuild at 1M particles,
-    /// docs/performance.md, round of 2026-12-24 (fourth)); refilling it is one `memset`.
+    /// The history array of the list before the last rebuild if it has at least
+    /// [`SPARE_MIN_BYTES`], kept for its memory: the next rebuild writes the new histories
+    /// into it (see [`SPARE_MIN_BYTES`]).
     spare: Vec<f64>,
     /// Each entry's owner (row), made on first use after each rebuild by a force pass
     /// that selects ([`PairList::parts_mut`]); a list never selected does not keep it.
@@ -299,6 +305,18 @@ impl PairList {
     /// using the current positions and radii; `domain` supplies periodic images (the same
     /// minimum-image convention as the force loop).
     pub fn rebuild(&mut self, candidates: Candidates, particles: &Particles, domain: &Domain) {
+        self.rebuild_keeping(candidates, particles, domain, SPARE_MIN_BYTES);
+    }
+
+    /// [`PairList::rebuild`], keeping the replaced history array for the next rebuild if it
+    /// has at least `spare_min` bytes.
+    fn rebuild_keeping(
+        &mut self,
+        candidates: Candidates,
+        particles: &Particles,
+        domain: &Domain,
+        spare_min: usize,
+    ) {
         let n = particles.len();
         assert_eq!(
             candidates.owners(),
@@ -349,7 +367,12 @@ impl PairList {
         self.offsets = offsets;
         self.partners = partners;
         self.row_ids.clone_from(&particles.id);
-        self.spare = std::mem::replace(&mut self.history, history);
+        let old = std::mem::replace(&mut self.history, history);
+        self.spare = if old.capacity() * size_of::<f64>() >= spare_min {
+            old
+        } else {
+            Vec::new()
+        };
         if let Some(t) = self.touching.as_mut() {
             t.resize(self.partners.len(), false);
         }
@@ -476,7 +499,7 @@ pub(crate) struct ParallelParts<'a> {
     pub list: ListParts<'a>,
     /// The rows of each thread and the particles each keeps in place.
     pub split: &'a ThreadSplit,
-    /// One buffer set per block.
+    /// Each block's list of the contributions it keeps for after the parallel part.
     pub buffers: &'a mut [BlockBuffers],
 }
 
@@ -629,25 +652,30 @@ mod tests {
         assert_eq!(list.history(0), &[-1.0, 2.0, 3.0]);
     }
 
-    /// A rebuild writes into the array the list had before the previous rebuild, which
-    /// still holds that list's values: every entry that carries nothing must come out zero.
+    /// A rebuild that keeps arrays of any size writes into the array the list had before
+    /// the previous rebuild, which still holds that list's values: every entry that
+    /// carries nothing must come out zero. `rebuild` keeps none this small.
     #[test]
     fn a_rebuild_reuses_the_array_before_the_last_one_and_zeroes_it() {
         let mut p = particles(&[0.0, 0.9, 1.8]);
         let d = domain();
+        let pairs = || Candidates::from_pairs(3, &[(0, 1), (1, 2)]);
         let mut list = PairList::new(vec![HistorySlot::Symmetric], 1.0);
-        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        list.rebuild_keeping(pairs(), &p, &d, 0);
         list.history_mut(0)[0] = 1.0;
         list.history_mut(1)[0] = 2.0;
         let first = list.history.as_ptr();
-        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        list.rebuild_keeping(pairs(), &p, &d, 0);
         assert_eq!((list.history(0), list.history(1)), (&[1.0][..], &[2.0][..]));
+        assert_eq!(list.spare.as_ptr(), first, "the first array, kept");
         // all particles apart: nothing is carried into the first array, which held 1 and 2
         p.x[1].x = 5.0;
         p.x[2].x = 9.0;
-        list.rebuild_from_pairs(&[(0, 1), (1, 2)], &p, &d);
+        list.rebuild_keeping(pairs(), &p, &d, 0);
         assert_eq!(list.history.as_ptr(), first, "the first array, reused");
         assert_eq!((list.history(0), list.history(1)), (&[0.0][..], &[0.0][..]));
+        list.rebuild(pairs(), &p, &d);
+        assert_eq!(list.spare.capacity(), 0, "below SPARE_MIN_BYTES: not kept");
     }
 
     /// A pair with a deleted particle has no old entry, nor has a pair with a new one, even
