@@ -198,10 +198,18 @@ impl PrimitiveWall {
     /// out cannot touch the wall; nor has it a wall history to reset (a particle leaving
     /// contact is listed at its first step with `gap > 0`, where the history is zeroed). The
     /// forces and histories are therefore bitwise those of a pass over all particles.
+    /// A plane's gap is `|x_a - pos| - R`, bitwise that of [`Self::resolve`] (`pos - x_a` is
+    /// exactly `-(x_a - pos)`), without its vector Δ.
     pub fn neighbours(&self, p: &Particles, group_bit: u32, skin: f64) -> Vec<usize> {
-        (0..p.len())
-            .filter(|&i| p.mask[i] & group_bit != 0 && self.resolve(&p.x[i], p.radius[i]).0 <= skin)
-            .collect()
+        let listed = |i: usize, gap: f64| p.mask[i] & group_bit != 0 && gap <= skin;
+        match self.shape {
+            WallShape::Plane { axis, position } => (0..p.len())
+                .filter(|&i| listed(i, (p.x[i][axis] - position).abs() - p.radius[i]))
+                .collect(),
+            WallShape::Cylinder { .. } => (0..p.len())
+                .filter(|&i| listed(i, self.resolve(&p.x[i], p.radius[i]).0))
+                .collect(),
+        }
     }
 
     /// Classifies a particle for the wall force pass (doc 1.4): `Far` if

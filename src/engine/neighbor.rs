@@ -252,6 +252,18 @@ fn stencil_runs(
     start: &[usize],
     out: &mut Vec<Range<usize>>,
 ) {
+    // A cell off the grid's faces (most of them): nine rows of three cells, none wrapped.
+    if (0..3).all(|d| ci[d] >= 1 && ci[d] + 1 < cells[d]) {
+        let (row, layer) = (cells[0], cells[0] * cells[1]);
+        let low = flat_index(ci, cells) - layer - row;
+        for dz in 0..3 {
+            for dy in 0..3 {
+                let centre = low + dz * layer + dy * row;
+                out.push(start[centre - 1]..start[centre + 2]);
+            }
+        }
+        return;
+    }
     // The neighbour `off` (-1, 0, 1) of `ci` along `d`, wrapped or absent.
     let along = |d: usize, off: i64| -> Option<usize> {
         let (k, m) = (ci[d] as i64 + off, cells[d] as i64);
@@ -334,15 +346,22 @@ pub fn find_pairs(
         (hi.z - lo.z).max(cutoff) / cells[2] as f64,
     );
     let grid = CellGrid::new(p, lo, size, cells);
+    let order = PartnerOrder::new(domain, cutoff);
+    let bins = if domain.any_periodic() {
+        Vec::new()
+    } else {
+        grid.xs.iter().map(|x| order.bin(x)).collect()
+    };
     let search = Search {
         p,
         domain,
         settings,
         range,
-        order: PartnerOrder::new(domain, cutoff),
+        order,
         periodic: domain.any_periodic(),
         excluding: !(settings.exclude_types.is_empty() && settings.exclude_groups.is_empty()),
         grid,
+        bins,
     };
     if n < 2 * BLOCK || rayon::current_num_threads() < 2 {
         return search.rows(0..n);
@@ -428,26 +447,41 @@ struct Search<'a> {
     periodic: bool,
     excluding: bool,
     grid: CellGrid,
+    /// Without periodic dimensions: each member's bin in LIGGGHTS's partner order, in cell
+    /// order (a member is binned once per build rather than once per row it is listed in).
+    bins: Vec<[i64; 3]>,
 }
 
 impl Search<'_> {
     /// The rows of the owners `owners`, in order.
     fn rows(&self, owners: Range<usize>) -> Candidates {
+        if self.periodic {
+            self.rows_of::<true>(owners)
+        } else {
+            self.rows_of::<false>(owners)
+        }
+    }
+
+    /// [`Self::rows`] with (`PERIODIC`) or without minimum images: each owner's stencil is
+    /// scanned for the members within reach ([`Self::within_reach`]), which are then ordered as
+    /// LIGGGHTS lists them.
+    fn rows_of<const PERIODIC: bool>(&self, owners: Range<usize>) -> Candidates {
         let Search {
             p,
             domain,
             settings,
-            range,
             ref order,
-            periodic,
             excluding,
             ref grid,
+            ref bins,
+            ..
         } = *self;
-        let (members, xs, rs) = (&grid.members[..], &grid.xs[..], &grid.rs[..]);
+        let (members, xs) = (&grid.members[..], &grid.xs[..]);
         let mut pairs = Candidates::new();
         // Nine rows of the stencil, each one range or two.
         let mut runs = Vec::with_capacity(18);
         let mut stencil_of = None;
+        let mut near = Vec::new();
         let mut mine = Vec::new();
         for i in owners {
             let ci = grid.cell_of(&p.x[i]);
@@ -459,31 +493,66 @@ impl Search<'_> {
                 runs.clear();
                 stencil_runs(ci, grid.cells, domain, &grid.start, &mut runs);
             }
-            mine.clear();
-            let (xi, ri) = (p.x[i], p.radius[i]);
+            // Room for every member of the stencil, kept or not (written before it is read).
+            let members_in_stencil: usize = runs.iter().map(|r| r.len()).sum();
+            if near.len() < members_in_stencil {
+                near.resize(members_in_stencil, 0);
+            }
+            let mut kept = 0;
             for run in &runs {
-                for k in run.clone() {
-                    let j = members[k] as usize;
-                    let mut d = xi - xs[k];
-                    if periodic {
-                        d = domain.minimum_image(d);
-                    }
-                    let reach = (ri + rs[k]) * range + settings.skin;
-                    // Every member is tested, the pair kept once, by its lower index.
-                    if j > i
-                        && d.norm_squared() <= reach * reach
-                        && !(excluding && settings.excluded(p, i, j))
-                    {
-                        let seen = xi - d;
-                        let image = seen != xs[k];
-                        mine.push((order.bin(&seen), image, j));
-                    }
+                kept = self.within_reach::<PERIODIC>(i, run.clone(), &mut near, kept);
+            }
+            mine.clear();
+            let xi = p.x[i];
+            for &k in &near[..kept] {
+                let (k, j) = (k as usize, members[k as usize] as usize);
+                if excluding && settings.excluded(p, i, j) {
+                    continue;
+                }
+                if PERIODIC {
+                    // A periodic partner is binned where the owner sees it, an image after
+                    // the particles of its bin.
+                    let seen = xi - domain.minimum_image(xi - xs[k]);
+                    mine.push((order.bin(&seen), seen != xs[k], j));
+                } else {
+                    mine.push((bins[k], false, j));
                 }
             }
             mine.sort_unstable();
             pairs.push_row(mine.iter().map(|&(_, _, j)| j));
         }
         pairs
+    }
+
+    /// Writes to `near[kept..]` the cell-order index of every member of `run` that owner `i`
+    /// lists, and returns the new count of kept indices: `j > i` (each pair is kept once,
+    /// by its lower index) within `(R_i + R_j) * range + skin`. Branch-free: every member's
+    /// index is written, and only the kept ones are advanced past (what the test keeps is
+    /// unpredictable). `near` must have room for all of `run` after `kept`.
+    #[inline(always)]
+    fn within_reach<const PERIODIC: bool>(
+        &self,
+        i: usize,
+        run: Range<usize>,
+        near: &mut [u32],
+        mut kept: usize,
+    ) -> usize {
+        let grid = &self.grid;
+        let (xi, ri) = (self.p.x[i], self.p.radius[i]);
+        let (skin, range) = (self.settings.skin, self.range);
+        let members = &grid.members[run.clone()];
+        let xs = &grid.xs[run.clone()];
+        let rs = &grid.rs[run.clone()];
+        for (c, ((&j, x), &r)) in members.iter().zip(xs).zip(rs).enumerate() {
+            let mut d = xi - x;
+            if PERIODIC {
+                d = self.domain.minimum_image(d);
+            }
+            let reach = (ri + r) * range + skin;
+            near[kept] = (run.start + c) as u32;
+            kept += usize::from((j as usize > i) & (d.norm_squared() <= reach * reach));
+        }
+        kept
     }
 }
 
