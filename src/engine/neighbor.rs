@@ -770,6 +770,28 @@ mod tests {
         }
     }
 
+    /// In a fixed box each row lists its partners as LIGGGHTS does: by the (z, y, x) bin of
+    /// the partner's own position (bins of half the cutoff, [`PartnerOrder`]), then by index.
+    #[test]
+    fn a_row_lists_its_partners_in_liggghts_bin_order() {
+        let domain = Domain::new(Vec3::zeros(), Vec3::repeat(1.0), [[Boundary::Fixed; 2]; 3]);
+        let p = scattered(3000, 0x5851f42d4c957f2d, |k| 0.01 + 0.002 * (k % 5) as f64);
+        let settings = NeighborSettings {
+            skin: 0.02,
+            ..NeighborSettings::default()
+        };
+        let found: Vec<(usize, usize)> = find_pairs(&p, &domain, &settings, 1.0).pairs().collect();
+        assert!(found.len() > 1500, "only {} pairs", found.len());
+        let cutoff = 2.0 * 0.018 + 0.02;
+        let order = PartnerOrder::new(&domain, cutoff);
+        for i in 0..p.len() {
+            let row: Vec<usize> = found.iter().filter(|q| q.0 == i).map(|q| q.1).collect();
+            let mut expected = row.clone();
+            expected.sort_by_key(|&j| (order.bin(&p.x[j]), j));
+            assert_eq!(row, expected, "row of particle {i}");
+        }
+    }
+
     /// From `2 BLOCK` particles the search runs in blocks on the threads: the rows, their
     /// order included, are those of one thread, and exactly the brute-force pairs.
     #[test]
