@@ -46,9 +46,8 @@ impl Compute for ContactAtom {
             return None;
         }
         let p = &sim.particles;
-        let mut count = vec![0.0; p.len()];
         let Some(domain) = &sim.domain else {
-            return Some(count);
+            return Some(vec![0.0; p.len()]);
         };
         let list = sim
             .pair
@@ -57,32 +56,44 @@ impl Compute for ContactAtom {
             .filter(|l| l.owners() == p.len() && sim.neighbor_state.covers(&sim.neighbor, p));
         // Each candidate pair is tested where the list holds it, without collecting the
         // pairs first (a dense bed of 1M particles has 6M entries: 96 MB of index pairs).
-        let mut tally = |i: usize, j: usize| {
+        // Counted in integers without branches: the owner's in a register, the partners'
+        // in place.
+        let touches = |i: usize, j: usize| {
             let d = pair_delta(domain, &p.x[i], &p.x[j]);
-            let rsq = d.x * d.x + d.y * d.y + d.z * d.z;
             let radsum = p.radius[i] + p.radius[j];
-            if rsq < radsum * radsum {
-                count[i] += 1.0;
-                count[j] += 1.0;
-            }
+            u32::from(d.x * d.x + d.y * d.y + d.z * d.z < radsum * radsum)
         };
+        let mut counts = vec![0u32; p.len()];
         match list {
             Some(l) => {
                 for i in 0..p.len() {
+                    let mut mine = 0;
                     for &j in l.partners_of(i) {
-                        tally(i, j as usize);
+                        let t = touches(i, j as usize);
+                        mine += t;
+                        counts[j as usize] += t;
                     }
+                    counts[i] += mine;
                 }
             }
             None => find_pairs(p, domain, &sim.neighbor, 1.0)
                 .pairs()
-                .for_each(|(i, j)| tally(i, j)),
+                .for_each(|(i, j)| {
+                    let t = touches(i, j);
+                    counts[i] += t;
+                    counts[j] += t;
+                }),
         }
-        for (i, c) in count.iter_mut().enumerate() {
-            if p.mask[i] & self.group_bit == 0 {
-                *c = 0.0;
-            }
-        }
+        let in_group = |i: usize| p.mask[i] & self.group_bit != 0;
+        let count = (0..p.len())
+            .map(|i| {
+                if in_group(i) {
+                    f64::from(counts[i])
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         Some(count)
     }
 

@@ -770,6 +770,31 @@ mod tests {
         }
     }
 
+    /// Periodic boxes of 2 to 4 search cells per dimension (cutoffs of 0.45 to 0.24 in a unit
+    /// box): a stencil of 3 cells wraps onto distinct cells from 3 on and the box is one cell
+    /// along a dimension below it; the brute-force pairs either way, each once.
+    #[test]
+    fn periodic_boxes_of_few_cells_list_each_pair_once() {
+        let domain = Domain::new(
+            Vec3::zeros(),
+            Vec3::repeat(1.0),
+            [[Boundary::Periodic; 2]; 3],
+        );
+        let p = scattered(400, 0x2545f4914f6cdd1d, |_| 0.01);
+        for (cutoff, cells) in [(0.45f64, 2), (0.3, 3), (0.24, 4)] {
+            let skin = cutoff - 0.02;
+            assert_eq!((1.0 / cutoff).floor() as usize, cells);
+            let settings = NeighborSettings {
+                skin,
+                ..NeighborSettings::default()
+            };
+            let mut found: Vec<(usize, usize)> =
+                find_pairs(&p, &domain, &settings, 1.0).pairs().collect();
+            found.sort_unstable();
+            assert_eq!(found, brute_force(&p, &domain, skin), "cutoff {cutoff}");
+        }
+    }
+
     /// In a fixed box each row lists its partners as LIGGGHTS does: by the (z, y, x) bin of
     /// the partner's own position (bins of half the cutoff, [`PartnerOrder`]), then by index.
     #[test]
