@@ -196,53 +196,83 @@ run 0
     );
 }
 
+/// Runs `head` with 1 cm particles of 2500 kg/m^3 at `sites`, `compute ca all contact/atom`
+/// and its sum `c_s` and maximum `c_m`, then `run 0` with the thermo columns `s`, `m` and
+/// `c<k>` (particle k's count) for each k of `probes`, then `after`; returns the run and
+/// the sum printed before the first run.
+fn contact_counts(
+    head: &str,
+    sites: &[[f64; 3]],
+    probes: &[usize],
+    after: &str,
+) -> (common::Run, Table) {
+    let mut deck = head.to_string();
+    for [x, y, z] in sites {
+        deck += &format!("create_atoms 1 single {x} {y} {z} units box\n");
+    }
+    deck += "set atom * diameter 0.01 density 2500
+compute ca all contact/atom
+compute s all reduce sum c_ca
+compute m all reduce max c_ca
+variable before equal c_s
+print \"before the first run: ${before}\"
+";
+    let mut columns = String::from("step c_s c_m");
+    for k in probes {
+        deck += &format!("variable c{k} equal c_ca[{k}]\n");
+        columns += &format!(" v_c{k}");
+    }
+    deck += &format!("thermo_style custom {columns}\nrun 0\n{after}");
+    let run = common::deck(&deck, &[]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    let table = tables(&run.stdout).swap_remove(0);
+    (run, table)
+}
+
 #[test]
 fn contact_atom_counts_touching_pairs_only_as_liggghts_does() {
     // LIGGGHTS 3.8: gaps of 0.1 mm (< skin) do not count; c_ca[1..3] = 1 2 1 for a chain
     // of three touching particles, and 2 / 1 for sum and max in the five-particle column.
-    let deck = format!(
-        "{HEAD}create_atoms 1 single 0.0 0.0 0.02 units box
-create_atoms 1 single 0.0 0.0 0.0299 units box
-create_atoms 1 single 0.0 0.0 0.0400 units box
-create_atoms 1 single 0.0 0.0 0.0505 units box
-create_atoms 1 single 0.0 0.0 0.0625 units box
-create_atoms 1 single 0.0 0.02 0.02 units box
-create_atoms 1 single 0.0 0.02 0.03 units box
-create_atoms 1 single 0.0 0.02 0.0399 units box
-set atom * diameter 0.01 density 2500
-compute ca all contact/atom
-compute s all reduce sum c_ca
-compute m all reduce max c_ca
-variable c6 equal c_ca[6]
-variable c7 equal c_ca[7]
-variable c8 equal c_ca[8]
-variable before equal c_s
-print \"before the first run: ${{before}}\"
-thermo_style custom step c_s c_m v_c6 v_c7 v_c8
-run 0
-displace_atoms all move 0.0 0.0 0.0001 units box
-print \"after displace_atoms: ${{before}}\"
-"
+    let z = [0.02, 0.0299, 0.0400, 0.0505, 0.0625];
+    let mut sites: Vec<[f64; 3]> = z.iter().map(|&z| [0.0, 0.0, z]).collect();
+    sites.extend([0.02, 0.03, 0.0399].map(|z| [0.0, 0.02, z]));
+    let (run, t) = contact_counts(
+        HEAD,
+        &sites,
+        &[6, 7, 8],
+        "displace_atoms all move 0.0 0.0 0.0001 units box
+print \"after displace_atoms: ${before}\"
+",
     );
-    let run = common::deck(&deck, &[]);
-    assert_eq!(run.status, 0, "{}", run.stderr);
-    assert!(
-        run.stdout.contains("before the first run: 6\n"),
-        "{}",
-        run.stdout
-    );
-    assert!(
-        run.stdout.contains("after displace_atoms: 6\n"),
-        "{}",
-        run.stdout
-    );
-    let t = &tables(&run.stdout)[0];
+    for printed in ["before the first run: 6\n", "after displace_atoms: 6\n"] {
+        assert!(run.stdout.contains(printed), "{}", run.stdout);
+    }
     assert_eq!(t.at(0, "s"), 6.0);
     assert_eq!(t.at(0, "m"), 2.0);
     assert_eq!(
         [t.at(0, "c6"), t.at(0, "c7"), t.at(0, "c8")],
         [1.0, 2.0, 1.0]
     );
+}
+
+#[test]
+fn contact_atom_counts_pairs_touching_across_a_periodic_boundary() {
+    // Box x in [-0.05, 0.05], periodic in x; d = 1 cm. Particle 1 (x = -0.048) touches
+    // particle 2 (x = 0.0425) through the boundary, 0.002 + 0.0075 = 0.0095 < 0.01 apart, and
+    // particle 4 (x = -0.0385) 0.0095 apart; particle 3 (x = 0) touches none. LIGGGHTS 3.8
+    // prints 4 2 1 0 1 for this deck. Counted before the first run (a fresh search) and after
+    // `run 0` (the pair list).
+    let sites = [-0.048, 0.0425, 0.0, -0.0385].map(|x| [x, 0.0, 0.05]);
+    let head = HEAD.replace("boundary f f f", "boundary p f f");
+    let (run, t) = contact_counts(&head, &sites, &[1, 2, 3, 4], "");
+    assert!(
+        run.stdout.contains("before the first run: 4\n"),
+        "{}",
+        run.stdout
+    );
+    let counts = ["s", "c1", "c2", "c3", "c4"].map(|c| t.at(0, c));
+    assert_eq!(counts, [4.0, 2.0, 1.0, 0.0, 1.0]);
+    assert_eq!(t.at(0, "m"), 2.0);
 }
 
 #[test]

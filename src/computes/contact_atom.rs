@@ -9,9 +9,11 @@
 
 use super::{Compute, ComputeHeader};
 use crate::contact::geometry::pair_delta;
+use crate::contact::PairList;
 use crate::deck::args::Args;
 use crate::deck::diagnostic::DeckResult;
 use crate::engine::neighbor::find_pairs;
+use crate::engine::particles::{Particles, Vec3};
 use crate::engine::Simulation;
 
 /// The expected form.
@@ -56,34 +58,19 @@ impl Compute for ContactAtom {
             .filter(|l| l.owners() == p.len() && sim.neighbor_state.covers(&sim.neighbor, p));
         // Each candidate pair is tested where the list holds it, without collecting the
         // pairs first (a dense bed of 1M particles has 6M entries: 96 MB of index pairs).
-        // Counted in integers without branches: the owner's in a register, the partners'
-        // in place.
-        let touches = |i: usize, j: usize| {
-            let d = pair_delta(domain, &p.x[i], &p.x[j]);
-            let radsum = p.radius[i] + p.radius[j];
-            u32::from(d.x * d.x + d.y * d.y + d.z * d.z < radsum * radsum)
-        };
-        let mut counts = vec![0u32; p.len()];
-        match list {
-            Some(l) => {
-                for i in 0..p.len() {
-                    let mut mine = 0;
-                    for &j in l.partners_of(i) {
-                        let t = touches(i, j as usize);
-                        mine += t;
-                        counts[j as usize] += t;
-                    }
-                    counts[i] += mine;
-                }
-            }
-            None => find_pairs(p, domain, &sim.neighbor, 1.0)
-                .pairs()
-                .for_each(|(i, j)| {
-                    let t = touches(i, j);
+        let counts = match (list, domain.any_periodic()) {
+            (Some(l), false) => count_rows(l, p, |a, b| a - b),
+            (Some(l), true) => count_rows(l, p, |a, b| pair_delta(domain, a, b)),
+            (None, _) => {
+                let mut counts = vec![0u32; p.len()];
+                for (i, j) in find_pairs(p, domain, &sim.neighbor, 1.0).pairs() {
+                    let t = touches(p, pair_delta(domain, &p.x[i], &p.x[j]), i, j);
                     counts[i] += t;
                     counts[j] += t;
-                }),
-        }
+                }
+                counts
+            }
+        };
         let in_group = |i: usize| p.mask[i] & self.group_bit != 0;
         let count = (0..p.len())
             .map(|i| {
@@ -100,4 +87,33 @@ impl Compute for ContactAtom {
     fn per_atom_columns(&self) -> Option<usize> {
         Some(0)
     }
+}
+
+/// 1 if particles `i` and `j`, `d = x_i - x_j` apart, touch (`|d| < R_i + R_j`), else 0.
+#[inline(always)]
+fn touches(p: &Particles, d: Vec3, i: usize, j: usize) -> u32 {
+    let radsum = p.radius[i] + p.radius[j];
+    u32::from(d.x * d.x + d.y * d.y + d.z * d.z < radsum * radsum)
+}
+
+/// The number of touching partners of each particle among the pairs of `list`, with `delta`
+/// giving `x_i - x_j` (the minimum image in a periodic box), monomorphised for each so that
+/// a fixed box pays no image test per pair. Counted in integers without branches: the
+/// owner's in a register, the partners' in place. (A dense bed of 1M particles, 6M entries:
+/// half the samples of a closure that tested the image and reloaded the columns per pair,
+/// docs/performance.md, seventh round of 2026-12-24.)
+fn count_rows(list: &PairList, p: &Particles, delta: impl Fn(&Vec3, &Vec3) -> Vec3) -> Vec<u32> {
+    let mut counts = vec![0u32; p.len()];
+    for i in 0..p.len() {
+        let xi = p.x[i];
+        let mut mine = 0;
+        for &j in list.partners_of(i) {
+            let j = j as usize;
+            let t = touches(p, delta(&xi, &p.x[j]), i, j);
+            mine += t;
+            counts[j] += t;
+        }
+        counts[i] += mine;
+    }
+    counts
 }

@@ -138,11 +138,44 @@ impl NeighborState {
     /// the same particles, none moved more than half the skin since (`displace_atoms` and
     /// commands between runs may move them arbitrarily).
     pub fn covers(&self, settings: &NeighborSettings, p: &Particles) -> bool {
-        !self.is_stale(p)
-            && (0..p.len()).all(|i| {
-                let d2 = (p.x[i] - self.x_hold[i]).norm_squared();
-                !too_far(settings, d2, p.radius[i] - self.r_hold[i])
-            })
+        !self.is_stale(p) && !self.displaced(settings, p, false).moved
+    }
+
+    /// Whether some particle moved too far since the last build ([`too_far`]) and whether
+    /// every displacement is finite, in passes over blocks without early exits (they
+    /// vectorise), on several threads if `threads` (the flags are or-ed and and-ed, in
+    /// any order). The list must not be stale.
+    fn displaced(&self, settings: &NeighborSettings, p: &Particles, threads: bool) -> Displaced {
+        let n = p.len();
+        let (x, hold) = (&p.x[..n], &self.x_hold[..n]);
+        let (r, r_hold) = (&p.radius[..n], &self.r_hold[..n]);
+        // A particle that did not grow moved too far iff `d2 > (skin/2)^2`: that test
+        // for all, branch-free; the few decks whose particles grow (fix adapt) get the
+        // exact test of `too_far` for their block afterwards.
+        let quarter = 0.25 * settings.skin * settings.skin;
+        let scan = |block: Range<usize>| {
+            let (x, hold) = (&x[block.clone()], &hold[block.clone()]);
+            let (r, r_hold) = (&r[block.clone()], &r_hold[block.clone()]);
+            let mut moved = false;
+            let mut grew = false;
+            let mut finite = true;
+            for i in 0..x.len() {
+                let d2 = (x[i] - hold[i]).norm_squared();
+                finite &= d2.is_finite();
+                moved |= d2 > quarter;
+                grew |= r[i] - r_hold[i] > 0.0;
+            }
+            if grew {
+                moved = (0..x.len())
+                    .any(|i| too_far(settings, (x[i] - hold[i]).norm_squared(), r[i] - r_hold[i]));
+            }
+            Displaced { moved, finite }
+        };
+        if threads {
+            blocks(n).map(scan).reduce(Displaced::none, Displaced::or)
+        } else {
+            scan(0..n)
+        }
     }
 
     /// Called once per step after the first half of integration: decides whether to rebuild
@@ -162,44 +195,11 @@ impl NeighborState {
         let decided = if !settings.check {
             Check::Rebuild
         } else {
-            // Passes over blocks without early exits (they vectorise), on several threads
-            // for many particles (the flags are or-ed and and-ed, in any order); the rare
-            // non-finite particle is looked for afterwards.
-            let n = p.len();
-            let (x, hold) = (&p.x[..n], &self.x_hold[..n]);
-            let (r, r_hold) = (&p.radius[..n], &self.r_hold[..n]);
-            // A particle that did not grow moved too far iff `d2 > (skin/2)^2`: that test
-            // for all, branch-free; the few decks whose particles grow (fix adapt) get
-            // the exact test of `too_far` for their block afterwards.
-            let quarter = 0.25 * settings.skin * settings.skin;
-            let scan = |block: Range<usize>| {
-                let (x, hold) = (&x[block.clone()], &hold[block.clone()]);
-                let (r, r_hold) = (&r[block.clone()], &r_hold[block.clone()]);
-                let mut moved = false;
-                let mut grew = false;
-                let mut finite = true;
-                for i in 0..x.len() {
-                    let d2 = (x[i] - hold[i]).norm_squared();
-                    finite &= d2.is_finite();
-                    moved |= d2 > quarter;
-                    grew |= r[i] - r_hold[i] > 0.0;
-                }
-                if grew {
-                    moved = (0..x.len()).any(|i| {
-                        too_far(settings, (x[i] - hold[i]).norm_squared(), r[i] - r_hold[i])
-                    });
-                }
-                (moved, finite)
-            };
-            let (moved, finite) = if threads {
-                blocks(n)
-                    .map(scan)
-                    .reduce(|| (false, true), |a, b| (a.0 | b.0, a.1 & b.1))
-            } else {
-                scan(0..n)
-            };
+            let Displaced { moved, finite } = self.displaced(settings, p, threads);
+            // The rare non-finite particle is looked for afterwards.
             if !finite {
-                let first = (0..n).find(|&i| !(x[i] - hold[i]).norm_squared().is_finite());
+                let (x, hold) = (&p.x, &self.x_hold);
+                let first = (0..p.len()).find(|&i| !(x[i] - hold[i]).norm_squared().is_finite());
                 return Check::NotFinite(first.expect("a displacement is not finite"));
             }
             if moved {
@@ -215,6 +215,32 @@ impl NeighborState {
             }
         }
         decided
+    }
+}
+
+/// What [`NeighborState::displaced`] found.
+struct Displaced {
+    /// Some particle moved too far for the list.
+    moved: bool,
+    /// Every displacement is finite.
+    finite: bool,
+}
+
+impl Displaced {
+    /// What an empty block gives.
+    fn none() -> Self {
+        Displaced {
+            moved: false,
+            finite: true,
+        }
+    }
+
+    /// What two blocks give together.
+    fn or(self, other: Self) -> Self {
+        Displaced {
+            moved: self.moved | other.moved,
+            finite: self.finite & other.finite,
+        }
     }
 }
 
