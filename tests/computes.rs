@@ -198,8 +198,9 @@ run 0
 
 /// Runs `head` with 1 cm particles of 2500 kg/m^3 at `sites`, `compute ca all contact/atom`
 /// and its sum `c_s` and maximum `c_m`, then `run 0` with the thermo columns `s`, `m` and
-/// `c<k>` (particle k's count) for each k of `probes`, then `after`; returns the run and
-/// the sum printed before the first run.
+/// `c<k>` (particle k's count) for each k of `probes`, then `after`; the sum is also
+/// printed before the first run ("before the first run: S"). Returns the run and its
+/// thermo table.
 fn contact_counts(
     head: &str,
     sites: &[[f64; 3]],
