@@ -58,6 +58,41 @@ run 0
     );
 }
 
+/// LIGGGHTS 3.8 seeds `create_atoms random` with N and draws over the region's bounding box
+/// cut to the box: with SEED = N wetdem creates its points bit for bit. The ball reaches
+/// 1 cm below the floor of the box, so its box is cut. The expected positions (first and
+/// last particle) are what LIGGGHTS 3.8 writes for this deck.
+#[test]
+fn create_atoms_random_with_seed_n_gives_liggghts_points() {
+    let text = format!(
+        "{HERTZ_BOX}region ball sphere 0 0 0.01 0.02 units box
+create_atoms 1 random 10007 10007 ball
+set atom * diameter 0.001 density 2500
+variable x1 equal x[1]
+variable y1 equal y[1]
+variable z1 equal z[1]
+variable xn equal x[10007]
+variable yn equal y[10007]
+variable zn equal z[10007]
+thermo_style custom step v_x1 v_y1 v_z1 v_xn v_yn v_zn
+thermo_modify format float %.17g
+run 0
+"
+    );
+    let r = common::deck(&text, &[]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    let row = last_row(&r.stdout);
+    let liggghts = [
+        -0.016867260912837117,
+        -0.008054162053416558,
+        0.010273776170925132,
+        -0.011904610596552775,
+        -0.000790296262498151,
+        0.013118037145174125,
+    ];
+    assert_eq!(row[1..], liggghts);
+}
+
 #[test]
 fn displace_atoms_random_moves_each_coordinate_by_at_most_its_amplitude() {
     let text = format!(

@@ -153,19 +153,30 @@ run 20000
     );
 }
 
-/// Radii 5 mm and 0.25 mm (ratio 20) placed at random in a 40 mm box: after `run 0`, the
-/// contacts the pair style lists (compute pair/gran/local) are exactly the touching pairs a
-/// brute-force search over all pairs finds (|x_i - x_j| < r_i + r_j).
+/// Radii 5 mm and 0.25 mm (ratio 20): 12 large spheres on a grid 9.8 mm apart (some touch)
+/// and 10007 small ones placed at random in a 30 mm cube around them (`create_atoms random`
+/// with SEED = N, which LIGGGHTS 3.8 also runs: it takes N for the seed and wants it a prime
+/// above 10000). After `run 0` the contacts the pair style lists (compute pair/gran/local)
+/// must be exactly the touching pairs of a brute-force search over all pairs
+/// (|x_i - x_j| < r_i + r_j). LIGGGHTS 3.8 on this deck places every particle at the same
+/// bits (checked here for the first and last random one) and lists the same 3702 pairs.
 #[test]
 fn a_size_ratio_of_1_to_20_finds_every_contact() {
     let dir = tempfile::tempdir().unwrap();
+    let mut big = String::new();
+    for x in ["0.0102", "0.02", "0.0298"] {
+        for y in ["0.013", "0.027"] {
+            for z in ["0.013", "0.027"] {
+                big += &format!("create_atoms 1 single {x} {y} {z} units box\n");
+            }
+        }
+    }
     let deck = format!(
         "{}timestep 1e-6
 region big block 0.005 0.035 0.005 0.035 0.005 0.035 units box
-create_atoms 1 random 12 15485863 big
-create_atoms 1 random 3000 15485867 big
+{big}create_atoms 1 random 10007 10007 big
 set atom 1*12 diameter 0.01 density 2500
-set atom 13*3012 diameter 0.0005 density 2500
+set atom 13*10019 diameter 0.0005 density 2500
 compute pgl all pair/gran/local id
 dump pairs all local 1 dump.pairs c_pgl[1] c_pgl[2]
 dump atoms all custom 1 dump.atoms id x y z radius
@@ -186,7 +197,25 @@ run 0
         .skip(9)
         .map(|l| l.split_whitespace().map(|w| w.parse().unwrap()).collect())
         .collect();
-    assert_eq!(atoms.len(), 3012);
+    assert_eq!(atoms.len(), 10019);
+    // LIGGGHTS 3.8's positions of the first and the last random particle.
+    let at = |id: f64| &atoms.iter().find(|a| a[0] == id).unwrap()[1..4];
+    assert_eq!(
+        at(13.0),
+        [
+            0.007349554315372163,
+            0.013959378459937583,
+            0.015273776170925134
+        ]
+    );
+    assert_eq!(
+        at(10019.0),
+        [
+            0.015615693405557282,
+            0.01295906720122279,
+            0.03304245095143209
+        ]
+    );
     let mut brute = BTreeSet::new();
     for (a, p) in atoms.iter().enumerate() {
         for q in &atoms[a + 1..] {
@@ -204,10 +233,10 @@ run 0
             (ids[0].min(ids[1]) as i64, ids[0].max(ids[1]) as i64)
         })
         .collect();
-    assert!(brute.len() > 100, "only {} contacts", brute.len());
     let big_small = brute.iter().filter(|(a, b)| *a <= 12 && *b > 12).count();
     assert!(big_small > 20, "only {big_small} large-small contacts");
     assert_eq!(listed, brute);
+    assert_eq!(listed.len(), 3702, "LIGGGHTS 3.8 lists 3702 pairs");
 }
 
 /// Two spheres approach each other head-on across the periodic x boundary, each moving

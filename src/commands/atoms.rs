@@ -6,6 +6,7 @@ use crate::deck::evaluate::Evaluator;
 use crate::deck::suggest::did_you_mean;
 use crate::deck::words::Word;
 use crate::engine::particles::{NewParticle, Vec3};
+use crate::engine::random::{is_valid_seed, ParkMiller};
 use crate::regions::RegionContext;
 use crate::registry::Registry;
 use crate::session::Session;
@@ -24,9 +25,12 @@ const RANDOM_TRIES: usize = 1_000_000;
 /// [units box|lattice]` (create_atoms.html).
 ///
 /// `random`: N points drawn one by one, `x_d = lo_d + u (hi_d - lo_d)` with `u` uniform in
-/// (0, 1) from a Park–Miller stream seeded with SEED (a prime above 10000, as LIGGGHTS asks),
-/// each redrawn until it lies in the region (NULL: anywhere in the box). The stream is not
-/// LIGGGHTS's, so the points differ from LIGGGHTS's; they are as uniform.
+/// (0, 1) from a Park–Miller stream seeded with SEED (a prime above 10000, as LIGGGHTS asks;
+/// [`ParkMiller::uniform_scaled`]), over the region's bounding box cut to the box (NULL or an
+/// unbounded region: the box), each redrawn until it lies in the region. These are
+/// LIGGGHTS 3.8's points bit for bit when SEED equals N: LIGGGHTS seeds its stream with N
+/// and ignores SEED (measured; docs/dev/liggghts-behaviour.md, "Granular core: remaining commands of
+/// issue 3").
 pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     let domain = s.sim.domain.clone().ok_or_else(|| {
         a.command
@@ -124,7 +128,7 @@ fn random_points(
         return Err(a.words[2].error(format!("the number of particles must be >= 0, found {n}")));
     }
     let seed = a.i64(3, "seed")?;
-    if !crate::engine::random::is_valid_seed(seed) {
+    if !is_valid_seed(seed) {
         return Err(a.words[3]
             .error(format!(
                 "seed {seed} is not a prime number greater than 10000"
@@ -138,16 +142,24 @@ fn random_points(
     } else {
         Some(ctx.region(region_word)?)
     };
-    let mut random = crate::engine::random::ParkMiller::new(seed);
-    let span = domain.hi - domain.lo;
+    let (lo, hi) = match region.and_then(|r| r.bounding_box()) {
+        Some((lo, hi)) => (lo.sup(&domain.lo), hi.inf(&domain.hi)),
+        None => (domain.lo, domain.hi),
+    };
+    if n > 0 && (0..3).any(|d| hi[d] < lo[d]) {
+        return Err(region_word.error(format!(
+            "region '{}' lies outside the box: no point of it can be created",
+            region_word.text
+        )));
+    }
+    let mut random = ParkMiller::new(seed);
     let mut points = Vec::with_capacity(n as usize);
     for _ in 0..n {
         let point = (0..RANDOM_TRIES).find_map(|_| {
-            let x = Vec3::new(
-                domain.lo.x + random.uniform() * span.x,
-                domain.lo.y + random.uniform() * span.y,
-                domain.lo.z + random.uniform() * span.z,
-            );
+            let mut x = Vec3::zeros();
+            for d in 0..3 {
+                x[d] = lo[d] + random.uniform_scaled() * (hi[d] - lo[d]);
+            }
             region.is_none_or(|r| r.contains(&x)).then_some(x)
         });
         let Some(x) = point else {

@@ -8,7 +8,9 @@
 //!
 //! Its published check: starting from `x_0 = 1`, `x_10000 = 1043618065`. LIGGGHTS asks for
 //! seeds that are primes above 10000 (fix_insert_pack.html "seed"); [`is_valid_seed`] tests
-//! that. The streams are not LIGGGHTS's own; insertion results are compared statistically.
+//! that. The insertion fixes' streams are not LIGGGHTS's (their results are compared
+//! statistically); `create_atoms random` and `displace_atoms random` draw LIGGGHTS's numbers
+//! ([`ParkMiller::uniform_scaled`]).
 //!
 //! The whole state is the current `x` ([`ParkMiller::state`]), so a restart needs only that
 //! one integer.
