@@ -510,7 +510,7 @@ where
         if select {
             let pairs = EntryPairs::of_rows(&lists, &rows);
             self.entries_selected(view, domain, pairs, state, scratch, step, sink)
-        } else if let Some(models) = self.packed_models() {
+        } else if let Some(models) = self.packed_pair_models(view) {
             let pairs = EntryPairs::of_rows(&lists, &rows);
             self.entries_across_rows(models, view, domain, pairs, state, scratch, step, sink)
         } else {
@@ -683,7 +683,7 @@ where
         let hl = Self::HISTORY_LEN;
         let ff = self.range_factor * self.range_factor;
         let mut geometry = ChunkGeometry::<ENTRY_CHUNK>::default();
-        let packed = self.packed_models();
+        let packed = self.packed_pair_models(view);
         let mut interacting = 0;
         for (c, (is, js)) in owners
             .chunks(ENTRY_CHUNK)
@@ -754,6 +754,15 @@ where
     /// (settle, N = 10 000, 3000 steps: loop time 1.44 s -> 1.09 s).
     fn selects(pairs: &PairList) -> bool {
         4 * pairs.interacting() < 3 * pairs.len()
+    }
+
+    /// The packed path's models for a pair pass over `view` ([`Packed::for_pairs`]: with
+    /// its [`Uniform`] bodies when no partner is frozen).
+    #[inline(always)]
+    fn packed_pair_models(&self, view: &View) -> Option<Packed<'_>> {
+        let bodies = view.uniform.filter(|_| self.frozen_bit == 0);
+        let models = self.packed_models()?;
+        Some(models.for_pairs(bodies.map(|u| (u.reff, u.meff))))
     }
 
     /// `view` for a pair pass: with [`Uniform`] if this kernel has a packed path, whose

@@ -523,8 +523,22 @@ fn missing_properties_are_named() {
 /// computes them per pair.
 #[test]
 fn selecting_and_row_loops_agree_bitwise() {
-    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
+    assert_pair_loops_agree(HERTZ, &materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
 }
+
+/// As [`selecting_and_row_loops_agree_bitwise`] for `model hooke` (packed too), whose
+/// stiffness does not depend on the overlap: with one radius, one mass and one type the
+/// packed groups take coefficients computed once per pass (with unequal radii, two types
+/// or frozen partners, in the tests below, they compute them per contact, with a power).
+#[test]
+fn hooke_loops_agree_bitwise() {
+    assert_pair_loops_agree(HOOKE, &materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
+}
+
+/// The combinations the packed path evaluates.
+const HERTZ: &str = "model hertz tangential history";
+/// See [`HERTZ`].
+const HOOKE: &str = "model hooke tangential history";
 
 /// As [`selecting_and_row_loops_agree_bitwise`] with partner k's radius `1 + k/500` times
 /// the centre's (the same density, so the masses differ too): the packed groups gather
@@ -533,7 +547,9 @@ fn selecting_and_row_loops_agree_bitwise() {
 #[test]
 fn loops_agree_with_unequal_radii() {
     let grow = |k: usize| 1.0 + k as f64 / 500.0;
-    assert_pair_loops_agree(&materials(0.5, 0.5), 1, 0.02, |_| false, grow);
+    for model in [HERTZ, HOOKE] {
+        assert_pair_loops_agree(model, &materials(0.5, 0.5), 1, 0.02, |_| false, grow);
+    }
 }
 
 /// As [`selecting_and_row_loops_agree_bitwise`] with two atom types (the touching
@@ -546,24 +562,30 @@ fn loops_agree_with_unequal_radii() {
 #[test]
 fn loops_agree_with_types_frozen_partners_and_sliding() {
     let props = two_types([0.9, 0.05, 0.05, 0.05]);
-    assert_pair_loops_agree(&props, 2, 0.5, |k| k % 3 == 1, |_| 1.0);
+    for model in [HERTZ, HOOKE] {
+        assert_pair_loops_agree(model, &props, 2, 0.5, |k| k % 3 == 1, |_| 1.0);
+    }
 }
 
 /// Two atom types of different `Y`, `ν` and restitution per type pair, with the friction
-/// coefficients `mu` of the type pairs (1,1), (1,2), (2,1), (2,2).
+/// coefficients `mu` of the type pairs (1,1), (1,2), (2,1), (2,2) (and hooke's
+/// characteristic velocity).
 fn two_types(mu: [f64; 4]) -> GlobalProperties {
     properties(&[
         ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
         ("poissonsRatio", per_type(&[0.45, 0.3])),
         ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
         ("coefficientFriction", per_pair(2, &mu)),
+        ("characteristicVelocity", GlobalValue::Scalar(0.5)),
     ])
 }
 
-/// The check of the two loops: partner `k` (0..19) of each centre has type
+/// The check of the two loops for the `model_line` (a combination the packed path
+/// evaluates, which the check asserts): partner `k` (0..19) of each centre has type
 /// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre),
 /// is frozen if `frozen(k)` and has `radius(k)` times the centre's radius.
 fn assert_pair_loops_agree(
+    model_line: &str,
     props: &GlobalProperties,
     ntypes: usize,
     speed: f64,
@@ -573,14 +595,12 @@ fn assert_pair_loops_agree(
     const FROZEN: u32 = 1 << 3;
     const CENTRES: usize = 5;
     const PARTNERS: usize = 19;
-    let mut ff = build(
-        &model("model hertz tangential history"),
-        props,
-        ntypes,
-        true,
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
-    ff.set_frozen_group(FROZEN);
+    let mut ff = build(&model(model_line), props, ntypes, true).unwrap_or_else(|e| panic!("{e}"));
+    // Only with frozen partners: without, hooke's coefficients of equal bodies and one type
+    // are computed once per pass.
+    if (0..PARTNERS).any(&frozen) {
+        ff.set_frozen_group(FROZEN);
+    }
     let r = 0.001;
     let mut p = Particles::default();
     let mut pairs = Vec::new();
@@ -624,11 +644,21 @@ fn assert_pair_loops_agree(
             forces.push((q.f.clone(), q.torque.clone()));
         }
         let histories: Vec<Vec<f64>> = (0..list.len()).map(|e| list.history(e).to_vec()).collect();
-        (forces, histories, list.touching().map(<[bool]>::to_vec))
+        // A pass over all entries makes the owner column only for the packed path's groups.
+        let packed = list.entry_owners().is_some();
+        (
+            forces,
+            histories,
+            list.touching().map(<[bool]>::to_vec),
+            packed,
+        )
     };
     let selected = run(0);
     let full = run(pairs.len());
-    assert_eq!(selected, full);
+    assert!(full.3, "{model_line}: the packed path");
+    assert_eq!(selected.0, full.0);
+    assert_eq!(selected.1, full.1);
+    assert_eq!(selected.2, full.2);
     // The scalar path: one list per pair (a single entry is never packed), each step's
     // forces summed over the lists in entry order, as one pass adds them.
     let mut q = p.clone();
@@ -675,10 +705,16 @@ fn assert_pair_loops_agree(
 /// those of type 2 twenty times slower (below μ = 0.9 once the overlap exceeds 2 um).
 #[test]
 fn packed_and_scalar_wall_contacts_agree_bitwise() {
+    for model_line in [HERTZ, HOOKE] {
+        assert_wall_contacts_agree(model_line);
+    }
+}
+
+/// [`packed_and_scalar_wall_contacts_agree_bitwise`] for one model line.
+fn assert_wall_contacts_agree(model_line: &str) {
     use super::wall::{PrimitiveWall, WallShape};
     let props = two_types([0.9, 0.05, 0.05, 0.9]);
-    let ff = build(&model("model hertz tangential history"), &props, 2, true)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let ff = build(&model(model_line), &props, 2, true).unwrap_or_else(|e| panic!("{e}"));
     let cylinder = WallShape::Cylinder {
         axis: 2,
         radius: 0.02,

@@ -45,6 +45,9 @@ pub trait Real:
     fn splat(x: f64) -> Self;
     /// The square root (IEEE 754, correctly rounded).
     fn sqrt(self) -> Self;
+    /// `self` to the power `e`, [`f64::powf`] in every lane (so lanes agree bit for bit
+    /// with one number).
+    fn powf(self, e: f64) -> Self;
     /// The absolute value.
     fn abs(self) -> Self;
     /// `self < other` (false if either is NaN).
@@ -75,6 +78,11 @@ impl Real for f64 {
     #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn powf(self, e: f64) -> Self {
+        f64::powf(self, e)
     }
 
     #[inline(always)]
@@ -219,6 +227,12 @@ impl Real for F4 {
     }
 
     #[inline(always)]
+    fn powf(self, e: f64) -> Self {
+        let x = self.lanes();
+        F4::from_fn(|l| x[l].powf(e))
+    }
+
+    #[inline(always)]
     fn abs(self) -> Self {
         F4(self.0.abs())
     }
@@ -282,6 +296,7 @@ mod tests {
         assert_eq!(bits(-a), bits(F4::from_fn(|l| -la[l])));
         assert_eq!(bits(a.sqrt()), bits(F4::from_fn(|l| la[l].sqrt())));
         assert_eq!(bits(a.abs()), bits(F4::from_fn(|l| la[l].abs())));
+        assert_eq!(bits(a.powf(0.2)), bits(F4::from_fn(|l| la[l].powf(0.2))));
         assert_eq!(a.lt(b).lanes(), [false, false, false, true]);
         assert_eq!(a.gt(b).lanes(), [true, false, false, false]);
         assert_eq!(a.ne(b).lanes(), [true, false, true, true]);

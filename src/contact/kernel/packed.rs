@@ -1,5 +1,5 @@
-//! The kernel's packed path: four contacts per instruction (`F4` lanes) for the combination
-//! `hertz` + `tangential history` without rolling resistance or cohesion, pairs
+//! The kernel's packed path: four contacts per instruction (`F4` lanes) for the combinations
+//! `hertz` or `hooke` + `tangential history` without rolling resistance or cohesion, pairs
 //! ([`Kernel::packed`]) and primitive walls ([`Kernel::packed_wall`]). Each lane evaluates
 //! the scalar models' formulas in their order, so its results are bitwise the scalar
 //! path's (`physics_tests`: `selecting_and_row_loops_agree_bitwise` and its variants for
@@ -9,7 +9,8 @@ use super::{Kernel, Sink, Step, View, WallSink};
 use crate::contact::cohesion::CohesionModel;
 use crate::contact::geometry::PackedGeometry;
 use crate::contact::materials::PairTable;
-use crate::contact::normal::{damped_spring, Hertz, NormalModel};
+use crate::contact::normal::hertz::Coefficients;
+use crate::contact::normal::{damped_spring, NormalModel, Packable};
 use crate::contact::real::{per_component, per_lane, Mask4, Real, F4, LANES};
 use crate::contact::rolling::RollingModel;
 use crate::contact::surface::{self, Motion};
@@ -19,14 +20,55 @@ use crate::contact::wall::PrimitiveWall;
 use crate::engine::particles::Vec3;
 
 /// The models of the kernel's packed path ([`Kernel::packed_models`]) and their type-pair
-/// tables: `Y*`, `G*`, `β` of [`Hertz`] and `μ` of
-/// [`crate::contact::tangential::History`], each in every lane if the simulation has one
-/// atom type.
+/// tables, each in every lane if the simulation has one atom type: the normal model's
+/// (hertz: `Y*`, `G*`, `β`; hooke: `Y*`, `ln e`) and `μ` of
+/// [`crate::contact::tangential::History`].
 #[derive(Clone, Copy)]
 pub(super) struct Packed<'a> {
-    hertz: &'a Hertz,
-    tables: [&'a PairTable; 4],
-    uniform: Option<[F4; 4]>,
+    normal: Packable<'a>,
+    tables: PackedTables<&'a PairTable>,
+    uniform: Option<PackedTables<F4>>,
+    /// The normal model's coefficients, if every contact of the pass has the same
+    /// ([`Packed::for_pairs`]).
+    constant: Option<Coefficients<F4>>,
+}
+
+impl Packed<'_> {
+    /// These models for a pass over pairs whose `R*` and `m*` are `bodies` for every pair
+    /// (one radius, one mass, no frozen partner; `None` otherwise): with one atom type,
+    /// hooke's coefficients, which do not depend on the overlap, are then the same for
+    /// every contact and are computed once (the same operations on the same values as
+    /// per contact, so the same bits) instead of with a power per contact.
+    pub(super) fn for_pairs(mut self, bodies: Option<(f64, f64)>) -> Self {
+        if let (Packable::Hooke(h), Some(u), Some((reff, meff))) =
+            (self.normal, self.uniform, bodies)
+        {
+            let value = |k: usize| u.normal[k].expect("a table of the model");
+            self.constant =
+                Some(h.coefficients(value(0), value(1), F4::splat(reff), F4::splat(meff)));
+        }
+        self
+    }
+}
+
+/// The type-pair values a packed contact reads, as tables (`T = &PairTable`) or as the
+/// lanes' values (`T = F4`): up to three of the normal model (hooke leaves the third
+/// `None`) and the friction coefficient.
+#[derive(Clone, Copy)]
+struct PackedTables<T> {
+    normal: [Option<T>; 3],
+    friction: T,
+}
+
+impl PackedTables<&PairTable> {
+    /// The values of every table for the lanes: `at(table)`.
+    #[inline(always)]
+    fn map(&self, at: impl Fn(&PairTable) -> F4) -> PackedTables<F4> {
+        PackedTables {
+            normal: self.normal.map(|t| t.map(&at)),
+            friction: at(self.friction),
+        }
+    }
 }
 
 /// What [`Kernel::packed`] gives for its four contacts: whether each touches and the force
@@ -236,8 +278,8 @@ where
     C: CohesionModel,
 {
     /// The models of the packed path, if this kernel's combination is one it evaluates:
-    /// `hertz` with `tangential history`, no rolling resistance, no cohesion (then the
-    /// history block is the shear displacement alone and nothing acts beyond contact).
+    /// `hertz` or `hooke` with `tangential history`, no rolling resistance, no cohesion (then
+    /// the history block is the shear displacement alone and nothing acts beyond contact).
     #[inline(always)]
     pub(super) fn packed_models(&self) -> Option<Packed<'_>> {
         if !(R::OFF && C::OFF && Self::HISTORY_LEN == 3 && T::HISTORY.len() == 3) {
@@ -246,19 +288,27 @@ where
         if self.range_factor != 1.0 {
             return None;
         }
-        let (hertz, shear) = (self.normal.as_hertz()?, self.tangential.as_history()?);
-        let tables = [&hertz.yeff, &hertz.geff, &hertz.beta, &shear.friction];
+        let (normal, shear) = (self.normal.packable()?, self.tangential.as_history()?);
+        let tables = PackedTables {
+            normal: match normal {
+                Packable::Hertz(h) => [Some(&h.yeff), Some(&h.geff), Some(&h.beta)],
+                Packable::Hooke(h) => [Some(&h.yeff), Some(&h.log_e), None],
+            },
+            friction: &shear.friction,
+        };
         Some(Packed {
-            hertz,
+            normal,
             uniform: (self.ntypes == 1).then(|| tables.map(|t| F4::splat(t.at(0)))),
             tables,
+            constant: None,
         })
     }
 
-    /// The models' part of four touching contacts: the type pairs' `Y*`, `G*`, `β`, `μ`
-    /// (from `tp` unless the simulation has one type), [`Hertz::coefficients`] for
-    /// `R* = reff`, `m* = meff` and the overlap of `motion`, the normal force
-    /// ([`damped_spring`]) and the shear spring ([`shear_spring`]) from the stored
+    /// The models' part of four touching contacts: the type pairs' table values (from `tp`
+    /// unless the simulation has one type), the normal model's coefficients
+    /// ([`crate::contact::normal::Hertz::coefficients`] for `R* = reff`, `m* = meff` and the
+    /// overlap of `motion`, or [`crate::contact::normal::Hooke::coefficients`]), the normal
+    /// force ([`damped_spring`]) and the shear spring ([`shear_spring`]) from the stored
     /// displacements `u0`.
     #[inline(always)]
     fn packed_forces(
@@ -270,13 +320,20 @@ where
         u0: [F4; 3],
         step: Step,
     ) -> PackedForces {
-        let [yeff, geff, beta, friction] = packed.uniform.unwrap_or_else(|| {
+        let PackedTables { normal, friction } = packed.uniform.unwrap_or_else(|| {
             let tp = tp();
             packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
         });
-        let hertz = packed.hertz;
-        let k = hertz.coefficients(yeff, geff, beta, reff, meff, motion.deltan);
-        let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, hertz.limit_force);
+        let value = |k: usize| normal[k].expect("a table of the model");
+        let k = match (packed.constant, packed.normal) {
+            (Some(k), _) => k,
+            (None, Packable::Hertz(h)) => {
+                h.coefficients(value(0), value(1), value(2), reff, meff, motion.deltan)
+            }
+            (None, Packable::Hooke(h)) => h.coefficients(value(0), value(1), reff, meff),
+        };
+        let limit_force = packed.normal.limit_force();
+        let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, limit_force);
         let (ft, u) = shear_spring(
             u0,
             motion.en,

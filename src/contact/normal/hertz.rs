@@ -1,7 +1,7 @@
 //! `model hertz`: Hertz-Mindlin with damping from the restitution coefficient
 //! (docs/dev/liggghts-behaviour.md 1.1–1.3; manual gran_model_hertz).
 
-use super::{damped_spring, NormalModel};
+use super::{damped_spring, NormalModel, Packable};
 use crate::contact::materials::{Materials, PairTable, SQRT_FIVE_OVER_SIX};
 use crate::contact::real::Real;
 use crate::contact::record::Contact;
@@ -39,7 +39,7 @@ impl Hertz {
     }
 }
 
-/// The stiffnesses (N/m) and damping coefficients (kg/s) of a Hertz contact.
+/// The stiffnesses (N/m) and damping coefficients (kg/s) of a contact (Hertz or Hooke).
 #[derive(Clone, Copy, Debug)]
 pub struct Coefficients<R> {
     /// `kn`.
@@ -50,6 +50,32 @@ pub struct Coefficients<R> {
     pub gamman: R,
     /// `gammat`.
     pub gammat: R,
+}
+
+impl<R: Real> Coefficients<R> {
+    /// `kn`, `kt`, `gamman` and `gammat`, which is 0 if `None` (`tangential_damping off`).
+    #[inline(always)]
+    pub fn new(kn: R, kt: R, gamman: R, gammat: Option<R>) -> Self {
+        Coefficients {
+            kn,
+            kt,
+            gamman,
+            gammat: gammat.unwrap_or(R::splat(0.0)),
+        }
+    }
+}
+
+impl Coefficients<f64> {
+    /// Sets the contact's normal force `Fn` ([`damped_spring`] of its `v_n` and `δ`) and
+    /// these coefficients.
+    #[inline(always)]
+    pub fn set_on(self, c: &mut Contact, limit_force: bool) {
+        c.fn_ = damped_spring(self.gamman, c.vn, self.kn, c.deltan, limit_force);
+        c.kn = self.kn;
+        c.kt = self.kt;
+        c.gamman = self.gamman;
+        c.gammat = self.gammat;
+    }
 }
 
 impl Hertz {
@@ -73,17 +99,10 @@ impl Hertz {
         let kt = st;
         let damping = R::splat(-2.0 * SQRT_FIVE_OVER_SIX) * beta;
         let gamman = damping * (sn * meff).sqrt();
-        let gammat = if self.tangential_damping {
-            damping * (st * meff).sqrt()
-        } else {
-            R::splat(0.0)
-        };
-        Coefficients {
-            kn,
-            kt,
-            gamman,
-            gammat,
-        }
+        let gammat = self
+            .tangential_damping
+            .then(|| damping * (st * meff).sqrt());
+        Coefficients::new(kn, kt, gamman, gammat)
     }
 }
 
@@ -101,15 +120,11 @@ impl NormalModel for Hertz {
             c.meff,
             c.deltan,
         );
-        c.fn_ = damped_spring(k.gamman, c.vn, k.kn, c.deltan, self.limit_force);
-        c.kn = k.kn;
-        c.kt = k.kt;
-        c.gamman = k.gamman;
-        c.gammat = k.gammat;
+        k.set_on(c, self.limit_force);
     }
 
-    fn as_hertz(&self) -> Option<&Hertz> {
-        Some(self)
+    fn packable(&self) -> Option<Packable<'_>> {
+        Some(Packable::Hertz(self))
     }
 
     fn stress_strain_exponent(&self) -> f64 {

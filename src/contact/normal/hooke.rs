@@ -1,8 +1,10 @@
 //! `model hooke`: linear spring with stiffness from a characteristic impact velocity
 //! (docs/dev/liggghts-behaviour.md 2.1; manual gran_model_hooke).
 
-use super::{damped_spring, NormalModel};
+use super::hertz::Coefficients;
+use super::{NormalModel, Packable};
 use crate::contact::materials::{Materials, PairTable};
+use crate::contact::real::Real;
 use crate::contact::record::Contact;
 use crate::contact::spec::ModelOptions;
 
@@ -11,13 +13,15 @@ pub const KT_TO_KN_USER: f64 = 0.285714286;
 
 /// `kn = (16/15) s Y* (15 m* v_c² / (16 s Y*))^0.2` with `s = sqrt(R*)` (N/m), evaluated
 /// `((16/15)·s)·Y*·pow((((15·m*)·v_c)·v_c) / ((16·s)·Y*), 0.2)` (doc 2.1). Independent of δ.
+/// For one contact or several ([`Real`]).
 #[inline(always)]
-pub fn hooke_kn(reff: f64, meff: f64, yeff: f64, char_vel: f64) -> f64 {
+pub fn hooke_kn<R: Real>(reff: R, meff: R, yeff: R, char_vel: f64) -> R {
     let sqrtval = reff.sqrt();
-    16.0 / 15.0
+    let v = R::splat(char_vel);
+    R::splat(16.0 / 15.0)
         * sqrtval
         * yeff
-        * (15.0 * meff * char_vel * char_vel / (16.0 * sqrtval * yeff)).powf(0.2)
+        * (R::splat(15.0) * meff * v * v / (R::splat(16.0) * sqrtval * yeff)).powf(0.2)
 }
 
 /// Hooke normal model (doc 2.1, SI units): `kn` from [`hooke_kn`], `kt = kn`
@@ -56,27 +60,37 @@ impl Hooke {
     }
 }
 
+impl Hooke {
+    /// The coefficients of doc 2.1 for `Y*` and `ln e` of the type pair, `R*` (m) and `m*`
+    /// (kg), each product evaluated left to right as written on [`Hooke`]; for one contact
+    /// or several ([`Real`]).
+    #[inline(always)]
+    pub fn coefficients<R: Real>(&self, yeff: R, log_e: R, reff: R, meff: R) -> Coefficients<R> {
+        let kn = hooke_kn(reff, meff, yeff, self.char_vel);
+        let kt = if self.kt_to_kn_user {
+            kn * R::splat(KT_TO_KN_USER)
+        } else {
+            kn
+        };
+        let l2 = log_e * log_e;
+        let pi = std::f64::consts::PI;
+        let gamman = (R::splat(4.0) * meff * kn * l2 / (l2 + R::splat(pi * pi))).sqrt();
+        Coefficients::new(kn, kt, gamman, self.tangential_damping.then_some(gamman))
+    }
+}
+
 impl NormalModel for Hooke {
     const NAME: &'static str = "hooke";
 
     #[inline(always)]
     fn touching(&self, c: &mut Contact, _history: &mut [f64]) {
-        let yeff = self.yeff.at(c.tp);
-        let kn = hooke_kn(c.reff, c.meff, yeff, self.char_vel);
-        let mut kt = kn;
-        if self.kt_to_kn_user {
-            kt *= KT_TO_KN_USER;
-        }
-        let l = self.log_e.at(c.tp);
-        let l2 = l * l;
-        let pi = std::f64::consts::PI;
-        let gamman = (4.0 * c.meff * kn * l2 / (l2 + pi * pi)).sqrt();
-        let gammat = if self.tangential_damping { gamman } else { 0.0 };
-        c.fn_ = damped_spring(gamman, c.vn, kn, c.deltan, self.limit_force);
-        c.kn = kn;
-        c.kt = kt;
-        c.gamman = gamman;
-        c.gammat = gammat;
+        let tp = c.tp;
+        let k = self.coefficients(self.yeff.at(tp), self.log_e.at(tp), c.reff, c.meff);
+        k.set_on(c, self.limit_force);
+    }
+
+    fn packable(&self) -> Option<Packable<'_>> {
+        Some(Packable::Hooke(self))
     }
 
     fn stress_strain_exponent(&self) -> f64 {

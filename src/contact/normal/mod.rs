@@ -48,10 +48,31 @@ pub trait NormalModel: Send + Sync + 'static {
         None
     }
 
-    /// This model as the Hertz model, whose formulas the kernel also evaluates four
-    /// contacts at a time; `None` for the others.
-    fn as_hertz(&self) -> Option<&Hertz> {
+    /// This model as one whose formulas the kernel also evaluates four contacts at a time;
+    /// `None` for the others.
+    fn packable(&self) -> Option<Packable<'_>> {
         None
+    }
+}
+
+/// A normal model the kernel's packed path evaluates (four contacts at a time): its
+/// coefficients are a function of the type pair's tables, `R*` and `m*` (and `δ` for Hertz),
+/// and it keeps no history.
+#[derive(Clone, Copy, Debug)]
+pub enum Packable<'a> {
+    /// `model hertz`.
+    Hertz(&'a Hertz),
+    /// `model hooke`.
+    Hooke(&'a Hooke),
+}
+
+impl Packable<'_> {
+    /// The model's `limitForce` switch.
+    pub fn limit_force(&self) -> bool {
+        match self {
+            Packable::Hertz(h) => h.limit_force,
+            Packable::Hooke(h) => h.limit_force,
+        }
     }
 }
 
