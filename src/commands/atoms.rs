@@ -29,8 +29,8 @@ const RANDOM_TRIES: usize = 1_000_000;
 /// [`ParkMiller::uniform_scaled`]), over the region's bounding box cut to the box (NULL or an
 /// unbounded region: the box), each redrawn until it lies in the region. These are
 /// LIGGGHTS 3.8's points bit for bit when SEED equals N: LIGGGHTS seeds its stream with N
-/// and ignores SEED (measured; docs/dev/liggghts-behaviour.md, "Granular core: remaining commands of
-/// issue 3").
+/// and ignores SEED (measured; docs/dev/liggghts-behaviour.md, "Granular core: remaining
+/// commands of issue 3").
 pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
     let domain = s.sim.domain.clone().ok_or_else(|| {
         a.command
