@@ -56,6 +56,20 @@ run 0
         "{}",
         bad.stderr
     );
+    // A region whose bounding box misses the box [-0.05, 0.05]^2 x [0, 0.1] has no point to
+    // give: the error is located at the region's name, not a loop of vain tries.
+    let far = common::deck(
+        &text.replace("sphere 0 0 0.05 0.02", "sphere 0.2 0 0.05 0.02"),
+        &[],
+    );
+    assert_eq!(far.status, 1, "{}", far.stderr);
+    assert!(
+        far.stderr.contains(
+            "in.deck:19:36: error: region 'ball' lies outside the box: no point of it can be created\n"
+        ),
+        "{}",
+        far.stderr
+    );
 }
 
 /// LIGGGHTS 3.8 seeds `create_atoms random` with N and draws over the region's bounding box
@@ -298,5 +312,76 @@ fn assert_dump_local_matches(case: &str, deck: &str, ours: &str, theirs: &str) {
                 "{x} vs {y}\n{a}\n{b}"
             );
         }
+    }
+}
+
+/// LIGGGHTS 3.8 stops at the run when the pair model keeps a history per contact
+/// (`tangential history`, `rolling_friction epsd`) and `newton` pair is on, its default
+/// (measured: "Pair granular with shear history requires newton pair off", also with
+/// `newton on off`; `tangential no_history` runs). wetdem runs such a deck and warns once,
+/// when the model's pair list is made, so that a deck meant for both engines is mended.
+#[test]
+fn a_history_model_with_newton_pair_on_warns_once_that_liggghts_refuses_it() {
+    const WARNING: &str = "LIGGGHTS 3.8 stops here";
+    let two_runs = format!(
+        "{}create_atoms 1 single 0 0 0.05 units box\nfix i all nve/sphere\nrun 10\nrun 10\n",
+        HERTZ_BOX.replace("newton off\n", "")
+    );
+    let r = common::deck(&two_runs, &[]);
+    assert_eq!(r.status, 0, "{}", r.stderr);
+    assert_eq!(r.stderr.matches(WARNING).count(), 1, "{}", r.stderr);
+    assert!(r.stderr.contains("add 'newton off'"), "{}", r.stderr);
+    for (deck, why) in [
+        (
+            two_runs.replace(
+                "atom_modify map array\n",
+                "atom_modify map array\nnewton off on\n",
+            ),
+            "newton pair off",
+        ),
+        (
+            two_runs.replace("tangential history", "tangential no_history"),
+            "no history",
+        ),
+    ] {
+        let r = common::deck(&deck, &[]);
+        assert_eq!(r.status, 0, "{why}: {}", r.stderr);
+        assert!(!r.stderr.contains(WARNING), "{why}: {}", r.stderr);
+    }
+}
+
+/// `velocity set|ramp` and `create_atoms single` take box units unless told `units
+/// lattice`, as in LIGGGHTS 3.8 and its manual, even with a lattice defined. The printed
+/// values are LIGGGHTS 3.8's for this deck: the ramp from -2 to 2 m/s over z in [0, 10] m
+/// gives -2 + 4 (0.05/10) = -1.98 m/s at z = 0.05 m; with `units lattice` (spacing 0.01 m)
+/// the point (1, 2, 5) is (0.01, 0.02, 0.05) m and the ramp over [0, 0.1] m gives 0.
+#[test]
+fn velocity_and_create_atoms_single_default_to_box_units() {
+    let deck = |units: &str, point: &str| {
+        format!(
+            "{HERTZ_BOX}lattice sc 0.01
+create_atoms 1 single {point}{units}
+velocity all ramp vx -2 2 z 0 10{units}
+velocity all set NULL 3 NULL{units}
+variable vx equal vx[1]
+variable vy equal vy[1]
+variable x equal x[1]
+variable y equal y[1]
+variable z equal z[1]
+print \"V ${{vx}} ${{vy}} X ${{x}} ${{y}} ${{z}}\"
+"
+        )
+    };
+    for (units, point, printed) in [
+        ("", "0.01 0.02 0.05", "V -1.98 3 X 0.01 0.02 0.05"),
+        (" units lattice", "1 2 5", "V 0 0.03 X 0.01 0.02 0.05"),
+    ] {
+        let run = common::deck(&deck(units, point), &[]);
+        assert_eq!(run.status, 0, "{}", run.stderr);
+        assert!(
+            common::printed(&run).contains(&printed),
+            "{units}: {}",
+            run.stdout
+        );
     }
 }

@@ -137,8 +137,8 @@ create_atoms 1 single 0.01 0.0 0.05 units box
 create_atoms 1 single 0.02 0.0 0.09 units box
 set atom * diameter 0.004 density 2500
 group first id 1
-displace_atoms first move 0.001 0 0 units box
-displace_atoms first move 1 2 -1
+displace_atoms first move 0.001 0 0
+displace_atoms first move 1 2 -1 units lattice
 displace_atoms all ramp x 0.0 0.01 z 0.03 0.07 units box
 variable x1 equal x[1]
 variable y1 equal y[1]
@@ -162,7 +162,8 @@ displace_atoms all move 0.0 0.0 -0.05 units box
         "{}",
         run.stdout
     );
-    // Particle 1: 0.001 (box) + 1 lattice spacing in x, 2 in y, -1 in z; below z = 0.03 the
+    // Particle 1: 0.001 (box units by default, as LIGGGHTS 3.8 moves, not lattice as its
+    // manual says) + 1 lattice spacing in x, 2 in y, -1 in z; below z = 0.03 the
     // ramp moves it by 0. Particle 2 at z 0.05: half of 0.01; particle 3 above 0.07: 0.01.
     assert!(printed.contains(&"1: 0.003 0.004 0.018"), "{}", run.stdout);
     assert!(printed.contains(&"2: 0.015"), "{}", run.stdout);

@@ -1,6 +1,7 @@
 //! Commands LIGGGHTS decks carry that have no meaning in wetdem's shared-memory engine.
 //! They are checked for the forms LIGGGHTS accepts and otherwise do nothing:
-//! - `newton on|off`: wetdem computes each contact once and applies it to both particles.
+//! - `newton on|off`: wetdem computes each contact once and applies it to both particles;
+//!   the pair flag is kept only to warn that LIGGGHTS refuses contact histories with it on.
 //! - `communicate single|multi vel yes`: there are no MPI ghost exchanges; periodic images
 //!   always carry velocities.
 //! - `processors Px Py Pz`: wetdem runs in one process and uses threads.
@@ -10,11 +11,12 @@ use crate::deck::diagnostic::DeckResult;
 use crate::session::Session;
 
 /// `newton on|off [on|off]`
-pub fn newton(_: &mut Session, a: Args) -> DeckResult<()> {
+pub fn newton(s: &mut Session, a: Args) -> DeckResult<()> {
     a.expect_count(1, 2)?;
     for i in 0..a.len() {
         a.choice(i, "newton flag", &["on", "off"])?;
     }
+    s.sim.newton_pair = a.words[0].text == "on";
     Ok(())
 }
 

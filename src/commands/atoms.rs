@@ -22,7 +22,8 @@ const DEFAULT_DENSITY: f64 = 1.0;
 const RANDOM_TRIES: usize = 1_000_000;
 
 /// `create_atoms TYPE single X Y Z | box | region ID | random N SEED REGION|NULL
-/// [units box|lattice]` (create_atoms.html).
+/// [units box|lattice]` (create_atoms.html; `single`'s point is in length units by
+/// default, `units box`, as the manual and LIGGGHTS 3.8 have it).
 ///
 /// `random`: N points drawn one by one, `x_d = lo_d + u (hi_d - lo_d)` with `u` uniform in
 /// (0, 1) from a Park–Miller stream seeded with SEED (a prime above 10000, as LIGGGHTS asks;
@@ -68,7 +69,7 @@ pub fn create_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
         }
         _ => (random_points(s, &a, &domain)?, 5),
     };
-    let mut units_lattice = true;
+    let mut units_lattice = false;
     let mut i = keywords_at;
     while i < a.len() {
         match a.choice(
@@ -446,7 +447,7 @@ fn zero_angular_momentum(
 }
 
 /// `velocity GROUP set VX VY VZ | zero linear|angular | ramp ...` with `units box|lattice`
-/// (default lattice, as in LIGGGHTS) and `sum yes|no`.
+/// (default box: LIGGGHTS's manual and LIGGGHTS 3.8, unlike LAMMPS) and `sum yes|no`.
 pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
     let bit = s.group_bit(a.word(0, "group ID")?)?;
     let style = a.choice(1, "velocity style", &["set", "zero", "ramp", "create"])?;
@@ -456,7 +457,7 @@ pub fn velocity(s: &mut Session, a: Args) -> DeckResult<()> {
         "ramp" => 6,
         _ => return Err(a.words[1].error("not supported yet: velocity create (random velocities)")),
     };
-    let mut units_lattice = true;
+    let mut units_lattice = false;
     let mut sum = false;
     let mut i = 2 + n_args;
     while i < a.len() {

@@ -9,8 +9,10 @@
 //!   LIGGGHTS does it, so the positions agree with LIGGGHTS's to the bit. SEED must be a
 //!   prime above 10000, as LIGGGHTS requires.
 //!
-//! Distances are in lattice spacings by default (`units lattice`, as in LIGGGHTS), in length
-//! units with `units box`. Afterwards periodic positions are wrapped into the box (counting
+//! Distances are in length units by default (`units box`), in lattice spacings with `units
+//! lattice`. LIGGGHTS's manual gives lattice as the default, but LIGGGHTS 3.8 moves by box
+//! units (measured: `move 1 2 -1` after `lattice sc 0.002` moves by 1, 2, -1 m), and wetdem
+//! follows the engine its users' decks are compared against. Afterwards periodic positions are wrapped into the box (counting
 //! image crossings) and shrink-wrapped faces follow the particles; a particle moved out
 //! through a fixed face is an error. Prints `Displacing atoms ...` as LIGGGHTS does.
 
@@ -35,7 +37,7 @@ pub fn displace_atoms(s: &mut Session, a: Args) -> DeckResult<()> {
         "random" => 4,
         other => return Err(a.words[1].error(format!("not supported yet: displace_atoms {other}"))),
     };
-    let mut lattice = true;
+    let mut lattice = false;
     let mut i = 2 + n_args;
     while i < a.len() {
         a.choice(i, "keyword", &["units"])?;

@@ -73,6 +73,10 @@ pub struct Simulation {
     pub in_run: bool,
     /// `atom_style` given (granular or sphere).
     pub atom_style: Option<String>,
+    /// The pair flag of `newton` (on unless the deck says off). It changes nothing in
+    /// wetdem, which computes each contact once; it is kept for the warning that LIGGGHTS
+    /// refuses contact histories with it on.
+    pub newton_pair: bool,
     /// Boundary conditions for the box `create_box` will make.
     pub boundary: Boundaries,
     /// The box, once created.
@@ -120,6 +124,7 @@ impl Default for Simulation {
     fn default() -> Self {
         Simulation {
             units: Units::Si,
+            newton_pair: true,
             dimension: 3,
             dt: 1.0e-8,
             step: 0,

@@ -339,6 +339,19 @@ impl Simulation {
                 .as_ref()
                 .is_none_or(|l| l.slots() != field.history_slots())
             {
+                if self.newton_pair && !field.history_slots().is_empty() {
+                    out.warn(
+                        Diagnostic::warning(
+                            "this contact model keeps a history per contact and 'newton' \
+                             pair is on: LIGGGHTS 3.8 stops here (\"Pair granular with shear \
+                             history requires newton pair off\"); wetdem computes each \
+                             contact once either way",
+                        )
+                        .hint(
+                            "add 'newton off' before the run for the deck to run in LIGGGHTS too",
+                        ),
+                    );
+                }
                 pair.list = Some(field.new_pair_list());
             }
             if let Some(list) = pair.list.as_mut() {
