@@ -535,10 +535,25 @@ fn hooke_loops_agree_bitwise() {
     assert_pair_loops_agree(HOOKE, &materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
 }
 
+/// As [`selecting_and_row_loops_agree_bitwise`] with EPSD2's rolling resistance (packed
+/// too: each entry's history block holds the shear displacement, then the rolling torque).
+#[test]
+fn epsd2_loops_agree_bitwise() {
+    for model in [HERTZ_EPSD2, HOOKE_EPSD2] {
+        assert_pair_loops_agree(model, &materials(0.5, 0.5), 1, 0.02, |_| false, |_| 1.0);
+    }
+}
+
 /// The combinations the packed path evaluates.
 const HERTZ: &str = "model hertz tangential history";
 /// See [`HERTZ`].
 const HOOKE: &str = "model hooke tangential history";
+/// See [`HERTZ`].
+const HERTZ_EPSD2: &str = "model hertz tangential history rolling_friction epsd2";
+/// See [`HERTZ`].
+const HOOKE_EPSD2: &str = "model hooke tangential history rolling_friction epsd2";
+/// Every combination the packed path evaluates.
+const PACKED: [&str; 4] = [HERTZ, HOOKE, HERTZ_EPSD2, HOOKE_EPSD2];
 
 /// As [`selecting_and_row_loops_agree_bitwise`] with partner k's radius `1 + k/500` times
 /// the centre's (the same density, so the masses differ too): the packed groups gather
@@ -547,7 +562,7 @@ const HOOKE: &str = "model hooke tangential history";
 #[test]
 fn loops_agree_with_unequal_radii() {
     let grow = |k: usize| 1.0 + k as f64 / 500.0;
-    for model in [HERTZ, HOOKE] {
+    for model in PACKED {
         assert_pair_loops_agree(model, &materials(0.5, 0.5), 1, 0.02, |_| false, grow);
     }
 }
@@ -558,18 +573,22 @@ fn loops_agree_with_unequal_radii() {
 /// friction is low: at 0.5 m/s the first step's shear displacement is 5e-6 m, and
 /// `kt |u| / |Fn|` is about `6 (G*/Y*) |u| / δ` = 0.5 at the overlap of 2e-5 m, ten times
 /// `μ` = 0.05 of the pairs of types 1 and 2 (they slide) and below `μ` = 0.9 of type 1
-/// with type 1 (most of those stick).
+/// with type 1 (most of those stick). EPSD2's rolling torques of the pairs of types 1 and 2
+/// reach their limit `|Fn| R* μr` (`μr` = 0.0005: about 2e-9 N m at that overlap) where
+/// the spins differ by more than a few rad/s (the first step adds `dt kt R*² |w_t|`, about
+/// 7.5e-10 N m per rad/s), and those of type 1 with type 1 (`μr` = 0.05) stay below it.
 #[test]
 fn loops_agree_with_types_frozen_partners_and_sliding() {
     let props = two_types([0.9, 0.05, 0.05, 0.05]);
-    for model in [HERTZ, HOOKE] {
+    for model in PACKED {
         assert_pair_loops_agree(model, &props, 2, 0.5, |k| k % 3 == 1, |_| 1.0);
     }
 }
 
 /// Two atom types of different `Y`, `ν` and restitution per type pair, with the friction
 /// coefficients `mu` of the type pairs (1,1), (1,2), (2,1), (2,2) (and hooke's
-/// characteristic velocity).
+/// characteristic velocity, and rolling friction coefficients of 0.05 for equal types and
+/// 0.0005 for unequal ones).
 fn two_types(mu: [f64; 4]) -> GlobalProperties {
     properties(&[
         ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
@@ -577,6 +596,10 @@ fn two_types(mu: [f64; 4]) -> GlobalProperties {
         ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
         ("coefficientFriction", per_pair(2, &mu)),
         ("characteristicVelocity", GlobalValue::Scalar(0.5)),
+        (
+            "coefficientRollingFriction",
+            per_pair(2, &[0.05, 0.0005, 0.0005, 0.05]),
+        ),
     ])
 }
 
@@ -705,7 +728,7 @@ fn assert_pair_loops_agree(
 /// those of type 2 twenty times slower (below μ = 0.9 once the overlap exceeds 2 um).
 #[test]
 fn packed_and_scalar_wall_contacts_agree_bitwise() {
-    for model_line in [HERTZ, HOOKE] {
+    for model_line in PACKED {
         assert_wall_contacts_agree(model_line);
     }
 }
@@ -789,6 +812,7 @@ fn assert_wall_contacts_agree(model_line: &str) {
         assert!(f[..9].iter().all(|f| f.norm() > 0.0), "nine touch: {f:?}");
         assert!(f[9..].iter().all(|f| *f == Vec3::zeros()), "two apart");
         let grew = |u: &[f64]| u.iter().any(|&u| u != 0.0);
-        assert!(values[..27].chunks(3).all(grew), "histories grew");
+        let hl = ff.history_len();
+        assert!(values[..9 * hl].chunks(hl).all(grew), "histories grew");
     }
 }

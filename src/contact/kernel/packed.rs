@@ -1,5 +1,6 @@
 //! The kernel's packed path: four contacts per instruction (`F4` lanes) for the combinations
-//! `hertz` or `hooke` + `tangential history` without rolling resistance or cohesion, pairs
+//! `hertz` or `hooke` + `tangential history`, without rolling resistance or with
+//! `rolling_friction epsd2`, without cohesion, pairs
 //! ([`Kernel::packed`]) and primitive walls ([`Kernel::packed_wall`]). Each lane evaluates
 //! the scalar models' formulas in their order, so its results are bitwise the scalar
 //! path's (`physics_tests`: `selecting_and_row_loops_agree_bitwise` and its variants for
@@ -12,6 +13,7 @@ use crate::contact::materials::PairTable;
 use crate::contact::normal::hertz::Coefficients;
 use crate::contact::normal::{damped_spring, NormalModel, Packable};
 use crate::contact::real::{per_component, per_lane, Mask4, Real, F4, LANES};
+use crate::contact::rolling::epsd2::{epsd2_stiffness, rolling_spring, tangential_rate};
 use crate::contact::rolling::RollingModel;
 use crate::contact::surface::{self, Motion};
 use crate::contact::tangential::history::shear_spring;
@@ -21,8 +23,8 @@ use crate::engine::particles::Vec3;
 
 /// The models of the kernel's packed path ([`Kernel::packed_models`]) and their type-pair
 /// tables, each in every lane if the simulation has one atom type: the normal model's
-/// (hertz: `Y*`, `G*`, `β`; hooke: `Y*`, `ln e`) and `μ` of
-/// [`crate::contact::tangential::History`].
+/// (hertz: `Y*`, `G*`, `β`; hooke: `Y*`, `ln e`), `μ` of
+/// [`crate::contact::tangential::History`] and, with EPSD2, its `μr`.
 #[derive(Clone, Copy)]
 pub(super) struct Packed<'a> {
     normal: Packable<'a>,
@@ -53,11 +55,12 @@ impl Packed<'_> {
 
 /// The type-pair values a packed contact reads, as tables (`T = &PairTable`) or as the
 /// lanes' values (`T = F4`): up to three of the normal model (hooke leaves the third
-/// `None`) and the friction coefficient.
+/// `None`), the friction coefficient and the rolling friction coefficient (EPSD2 only).
 #[derive(Clone, Copy)]
 struct PackedTables<T> {
     normal: [Option<T>; 3],
     friction: T,
+    rolling: Option<T>,
 }
 
 impl PackedTables<&PairTable> {
@@ -67,6 +70,7 @@ impl PackedTables<&PairTable> {
         PackedTables {
             normal: self.normal.map(|t| t.map(&at)),
             friction: at(self.friction),
+            rolling: self.rolling.map(&at),
         }
     }
 }
@@ -182,12 +186,13 @@ impl WallLanes {
     }
 }
 
-/// The normal and tangential forces of four touching contacts and their new shear
-/// displacements ([`Kernel::packed_forces`]).
+/// The normal and tangential forces of four touching contacts, their new shear
+/// displacements and, with EPSD2, their rolling torques `M` ([`Kernel::packed_forces`]).
 struct PackedForces {
     fn_: F4,
     ft: [F4; 3],
     u: [F4; 3],
+    m: Option<[F4; 3]>,
 }
 
 impl PackedForces {
@@ -264,6 +269,29 @@ fn xyz(v: impl Fn(usize) -> Vec3) -> [F4; 3] {
     ]
 }
 
+/// The three values at `offset` of the lanes' blocks of `hl` history values, the blocks of
+/// entries (or rows) `es`; with `CONSECUTIVE`, `es` are consecutive (one bounds check).
+#[inline(always)]
+fn stored<const CONSECUTIVE: bool>(
+    history: &[f64],
+    es: &[usize; LANES],
+    hl: usize,
+    offset: usize,
+) -> [F4; 3] {
+    if CONSECUTIVE {
+        let h = &history[es[0] * hl..(es[0] + LANES) * hl];
+        per_component(|c| F4::from_fn(|l| h[hl * l + offset + c]))
+    } else {
+        per_component(|c| F4::from_fn(|l| history[es[l] * hl + offset + c]))
+    }
+}
+
+/// The lanes' components of `new` where `touch` holds, of `old` elsewhere.
+#[inline(always)]
+fn kept(touch: Mask4, new: [F4; 3], old: [F4; 3]) -> [[f64; LANES]; 3] {
+    lanes_of(&per_component(|c| F4::select(touch, new[c], old[c])))
+}
+
 /// The x, y, z components of `column` at the rows `xs`.
 #[inline(always)]
 fn gather3(column: &[Vec3], xs: &[usize; LANES]) -> [F4; 3] {
@@ -278,11 +306,17 @@ where
     C: CohesionModel,
 {
     /// The models of the packed path, if this kernel's combination is one it evaluates:
-    /// `hertz` or `hooke` with `tangential history`, no rolling resistance, no cohesion (then
-    /// the history block is the shear displacement alone and nothing acts beyond contact).
+    /// `hertz` or `hooke` with `tangential history`, no rolling resistance or EPSD2's, no
+    /// cohesion (then an entry's history block is the shear displacement, followed by
+    /// EPSD2's torque, and nothing acts beyond contact).
     #[inline(always)]
     pub(super) fn packed_models(&self) -> Option<Packed<'_>> {
-        if !(R::OFF && C::OFF && Self::HISTORY_LEN == 3 && T::HISTORY.len() == 3) {
+        let rolling = self.rolling.as_epsd2();
+        if !((R::OFF || rolling.is_some())
+            && C::OFF
+            && T::HISTORY.len() == 3
+            && Self::HISTORY_LEN == 3 + R::HISTORY.len())
+        {
             return None;
         }
         if self.range_factor != 1.0 {
@@ -295,6 +329,7 @@ where
                 Packable::Hooke(h) => [Some(&h.yeff), Some(&h.log_e), None],
             },
             friction: &shear.friction,
+            rolling: rolling.map(|e| &e.rolling_friction),
         };
         Some(Packed {
             normal,
@@ -308,9 +343,11 @@ where
     /// unless the simulation has one type), the normal model's coefficients
     /// ([`crate::contact::normal::Hertz::coefficients`] for `R* = reff`, `m* = meff` and the
     /// overlap of `motion`, or [`crate::contact::normal::Hooke::coefficients`]), the normal
-    /// force ([`damped_spring`]) and the shear spring ([`shear_spring`]) from the stored
-    /// displacements `u0`.
+    /// force ([`damped_spring`]), the shear spring ([`shear_spring`]) from the stored
+    /// displacements `u0` and, given `roll` = (the stored torques `M_old`, the rotation
+    /// rates `w`), EPSD2's torque ([`rolling_spring`]).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn packed_forces(
         &self,
         packed: Packed,
@@ -318,9 +355,14 @@ where
         (reff, meff): (F4, F4),
         motion: &Motion<F4>,
         u0: [F4; 3],
+        roll: Option<([F4; 3], [F4; 3])>,
         step: Step,
     ) -> PackedForces {
-        let PackedTables { normal, friction } = packed.uniform.unwrap_or_else(|| {
+        let PackedTables {
+            normal,
+            friction,
+            rolling,
+        } = packed.uniform.unwrap_or_else(|| {
             let tp = tp();
             packed.tables.map(|t| F4::from_fn(|l| t.at(tp[l])))
         });
@@ -334,6 +376,7 @@ where
         };
         let limit_force = packed.normal.limit_force();
         let fn_ = damped_spring(k.gamman, motion.vn, k.kn, motion.deltan, limit_force);
+        let dt = F4::splat(step.dt);
         let (ft, u) = shear_spring(
             u0,
             motion.en,
@@ -342,10 +385,19 @@ where
             k.gammat,
             friction,
             fn_,
-            F4::splat(step.dt),
+            dt,
             step.update,
         );
-        PackedForces { fn_, ft, u }
+        let m = roll.map(|(m_old, w)| {
+            let epsd2 = self
+                .rolling
+                .as_epsd2()
+                .expect("rolling histories are EPSD2's");
+            let wt = tangential_rate(w, motion.en, epsd2.torsion_torque);
+            let rmu = rolling.expect("EPSD2's table");
+            rolling_spring(m_old, wt, epsd2_stiffness(k.kt, reff), dt, (fn_, reff, rmu)).0
+        });
+        PackedForces { fn_, ft, u, m }
     }
 
     /// [`LANES`] contacts at once, the packed path of [`Kernel::pair`] for the combination
@@ -354,10 +406,11 @@ where
     /// histories, stored as one block). The same formulas as the scalar models'
     /// ([`surface::pair_motion`], [`Kernel::packed_forces`]), then the sums of
     /// [`crate::contact::record::Forces::add_normal`] and `add_tangential` from zero, for
-    /// four contacts per instruction: each lane's results are bitwise the scalar path's.
-    /// Stores the touching lanes' new shear displacements when updating histories (a lane
-    /// that does not touch keeps its history, as the scalar path leaves a pair apart) and
-    /// returns which lanes touch and their forces.
+    /// four contacts per instruction (and `add_rolling` with EPSD2): each lane's results
+    /// are bitwise the scalar path's. Stores the touching lanes' new shear displacements
+    /// (and rolling torques) when updating histories (a lane that does not touch keeps its
+    /// history, as the scalar path leaves a pair apart) and returns which lanes touch and
+    /// their forces.
     #[inline(always)]
     pub(super) fn packed<const CONSECUTIVE: bool>(
         &self,
@@ -386,6 +439,7 @@ where
             meff = F4::select(Mask4::from_fn(|l| frozen(is[l])), mj, meff);
             meff = F4::select(Mask4::from_fn(|l| frozen(js[l])), mi, meff);
         }
+        let (omega_i, omega_j) = (gather3(p.omega, is), gather3(p.omega, js));
         let motion = surface::pair_motion(
             d,
             r,
@@ -395,22 +449,20 @@ where
             radsum,
             gather3(p.v, is),
             gather3(p.v, js),
-            gather3(p.omega, is),
-            gather3(p.omega, js),
+            omega_i,
+            omega_j,
         );
-        let u0 = if CONSECUTIVE {
-            // Consecutive entries: one bounds check.
-            let e0 = es[0];
-            let h =
-                <&[f64; 3 * LANES]>::try_from(&history[e0 * 3..(e0 + LANES) * 3]).expect("entries");
-            per_component(|c| F4::from_fn(|l| h[3 * l + c]))
-        } else {
-            per_component(|c| F4::from_fn(|l| history[es[l] * 3 + c]))
-        };
+        let hl = Self::HISTORY_LEN;
+        let u0 = stored::<CONSECUTIVE>(history, es, hl, 0);
+        // EPSD2's stored torques follow the shear displacements.
+        let roll = (!R::OFF).then(|| {
+            let m_old = stored::<CONSECUTIVE>(history, es, hl, 3);
+            (m_old, per_component(|c| omega_i[c] - omega_j[c]))
+        });
         let kind = |x: usize| p.kind[x] as usize - 1;
         let tp = || per_lane(|l| kind(is[l]) * self.ntypes + kind(js[l]));
-        let forces = self.packed_forces(packed, tp, (reff, meff), &motion, u0, step);
-        // Forces::add_normal, then Forces::add_tangential, into zeros.
+        let forces = self.packed_forces(packed, tp, (reff, meff), &motion, u0, roll, step);
+        // Forces::add_normal, then Forces::add_tangential and add_rolling, into zeros.
         let n = motion.en;
         let zero = F4::splat(0.0);
         let fnn: [F4; 3] = per_component(|c| forces.fn_ * n[c]);
@@ -418,26 +470,36 @@ where
         let ft = forces.ft;
         let fi: [F4; 3] = per_component(|c| (zero + fnn[c]) + ft[c]);
         let fj: [F4; 3] = per_component(|c| (zero + -fnn[c]) + -ft[c]);
-        let ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
-        let tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
+        let mut ti: [F4; 3] = per_component(|c| zero + -motion.cri * tor[c]);
+        let mut tj: [F4; 3] = per_component(|c| zero + -motion.crj * tor[c]);
+        if let Some(m) = forces.m {
+            ti = per_component(|c| ti[c] - m[c]);
+            tj = per_component(|c| tj[c] + m[c]);
+        }
         let touching = touch.lanes();
         if step.update {
-            // The touching lanes' new shear displacements; the others keep theirs.
-            let u = lanes_of(&per_component(|c| F4::select(touch, forces.u[c], u0[c])));
-            if CONSECUTIVE {
-                let e0 = es[0];
-                let h = <&mut [f64; 3 * LANES]>::try_from(&mut history[e0 * 3..(e0 + LANES) * 3])
-                    .expect("entries");
-                for l in 0..LANES {
-                    for c in 0..3 {
-                        h[3 * l + c] = u[c][l];
-                    }
-                }
+            // The touching lanes' new shear displacements (and rolling torques); the others
+            // keep theirs.
+            let u = kept(touch, forces.u, u0);
+            let m = forces
+                .m
+                .zip(roll)
+                .map(|(m, (m_old, _))| kept(touch, m, m_old));
+            let rows = if CONSECUTIVE {
+                // Consecutive entries: one bounds check, every lane's block stored.
+                &mut history[es[0] * hl..(es[0] + LANES) * hl]
             } else {
-                for l in 0..LANES {
-                    if touching[l] {
-                        history[es[l] * 3..es[l] * 3 + 3]
-                            .copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
+                &mut history[..]
+            };
+            for l in 0..LANES {
+                if !CONSECUTIVE && !touching[l] {
+                    continue;
+                }
+                let at = if CONSECUTIVE { hl * l } else { es[l] * hl };
+                for c in 0..3 {
+                    rows[at + c] = u[c][l];
+                    if let Some(m) = &m {
+                        rows[at + 3 + c] = m[c][l];
                     }
                 }
             }
@@ -455,8 +517,9 @@ where
     /// [`Kernel::wall`]: the record's `R* = R_i`, `m* = m_i`, the wall's material type and
     /// velocity at the particle, [`surface::wall_motion`] for `d = -Δ`, `δ_w = -gap`,
     /// `r_w = R_i - δ_w`, then [`Kernel::packed_forces`] and the sums of `add_normal` and
-    /// `add_tangential` from zero (i only), each lane bitwise the scalar path's. Stores the
-    /// new shear displacements in the lanes' rows of `values` when updating histories and
+    /// `add_tangential` (and `add_rolling` with EPSD2, for the scaled spin `w_r`) from zero
+    /// (i only), each lane bitwise the scalar path's. Stores the new shear displacements
+    /// (and rolling torques) in the lanes' rows of `values` when updating histories and
     /// adds the forces and torques into `sink`.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
@@ -492,21 +555,34 @@ where
             xyz(|l| v_wall[l]),
             gather3(p.omega, i),
         );
-        let u0 = per_component(|c| F4::from_fn(|l| values[row[l] * 3 + c]));
+        let hl = Self::HISTORY_LEN;
+        let u0 = stored::<false>(values, row, hl, 0);
+        let roll = (!R::OFF).then(|| (stored::<false>(values, row, hl, 3), motion.wr));
         let jtype = wall.wall_type as usize - 1;
         let tp = || per_lane(|l| (p.kind[i[l]] as usize - 1) * self.ntypes + jtype);
-        let forces = self.packed_forces(packed, tp, (radi, mi), &motion, u0, step);
+        let forces = self.packed_forces(packed, tp, (radi, mi), &motion, u0, roll, step);
         let n = motion.en;
         let zero = F4::splat(0.0);
         let tor = forces.torque_arm(&n);
         let fi = lanes_of(&per_component(|c| {
             (zero + forces.fn_ * n[c]) + forces.ft[c]
         }));
-        let ti = lanes_of(&per_component(|c| zero + -motion.cri * tor[c]));
+        let mut ti = per_component(|c| zero + -motion.cri * tor[c]);
+        if let Some(m) = forces.m {
+            ti = per_component(|c| ti[c] - m[c]);
+        }
+        let ti = lanes_of(&ti);
         if step.update {
             let u = lanes_of(&forces.u);
+            let m = forces.m.map(|m| lanes_of(&m));
             for l in 0..LANES {
-                values[row[l] * 3..row[l] * 3 + 3].copy_from_slice(&[u[0][l], u[1][l], u[2][l]]);
+                let at = row[l] * hl;
+                for c in 0..3 {
+                    values[at + c] = u[c][l];
+                    if let Some(m) = &m {
+                        values[at + 3 + c] = m[c][l];
+                    }
+                }
             }
         }
         for l in 0..LANES {

@@ -1,10 +1,10 @@
 //! `rolling_friction epsd`: elastic-plastic spring-dashpot rolling resistance (Ai et al.
 //! 2011) (docs/dev/liggghts-behaviour.md 4.3; manual gran_rolling_friction_epsd).
 
-use super::epsd2::rolling_rate;
+use super::epsd2::{rolling_rate, rolling_spring};
 use super::RollingModel;
 use crate::contact::materials::{Materials, PairTable};
-use crate::contact::record::{norm3, Contact, Forces};
+use crate::contact::record::{Contact, Forces};
 use crate::contact::spec::ModelOptions;
 use crate::contact::HistorySlot;
 use crate::engine::particles::Vec3;
@@ -58,28 +58,13 @@ impl RollingModel for Epsd {
         };
         let wt = rolling_rate(c, self.torsion_torque);
         let kr = 2.25 * c.kn * rmu * rmu * reff * reff;
-        let step = c.dt * kr;
-        let mut m = Vec3::new(
-            history[0] + wt.x * step,
-            history[1] + wt.y * step,
-            history[2] + wt.z * step,
-        );
-        let mag = norm3(&m);
-        let max = c.fn_.abs() * reff * rmu;
-        if mag > max {
-            let factor = max / mag;
-            m = Vec3::new(m.x * factor, m.y * factor, m.z * factor);
-            if c.update {
-                history[0] = m.x;
-                history[1] = m.y;
-                history[2] = m.z;
-            }
-        } else {
-            if c.update {
-                history[0] = m.x;
-                history[1] = m.y;
-                history[2] = m.z;
-            }
+        let m_old = [history[0], history[1], history[2]];
+        let (m, limited) = rolling_spring(m_old, [wt.x, wt.y, wt.z], kr, c.dt, (c.fn_, reff, rmu));
+        if c.update {
+            history[..3].copy_from_slice(&m);
+        }
+        let mut m = Vec3::from(m);
+        if !limited {
             let r_coef = self.viscous_damping.at(c.tp) * 2.0 * (r_inertia * kr).sqrt();
             m.x += r_coef * wt.x;
             m.y += r_coef * wt.y;

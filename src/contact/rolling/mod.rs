@@ -22,7 +22,7 @@ pub trait RollingModel: Send + Sync + 'static {
     /// The model's name as written after `rolling_friction`.
     const NAME: &'static str;
     /// Whether this is the `off` model, which adds nothing (the kernel's packed path
-    /// evaluates only contacts without rolling resistance and cohesion).
+    /// evaluates contacts without rolling resistance or with EPSD2's).
     const OFF: bool = false;
     /// The per-contact history values this model keeps.
     const HISTORY: &'static [HistorySlot] = &[];
@@ -33,4 +33,10 @@ pub trait RollingModel: Send + Sync + 'static {
     /// LIGGGHTS's `surfacesClose` hook for a near, non-touching contact.
     #[inline(always)]
     fn close(&self, _history: &mut [f64]) {}
+
+    /// This model as EPSD2, whose law the kernel also evaluates four contacts at a time;
+    /// `None` for the others.
+    fn as_epsd2(&self) -> Option<&Epsd2> {
+        None
+    }
 }
