@@ -12,8 +12,9 @@ use crate::engine::particles::Vec3;
 /// EPSD2 rolling spring (doc 4.2). History: the previous spring torque `M_old` (N m,
 /// 3 values, antisymmetric: the partner sees `-M_old`). Relative rotation rate: pair
 /// `ω_i - ω_j`, wall the scaled `w = c ω_i / r_w` ([`rolling_rate`]); the torque
-/// [`rolling_spring`] with [`epsd2_stiffness`]; if updating: `M_old ← M`. No dashpot. `T_i -= M`, `T_j += M`. The
-/// kernel's packed path evaluates it four contacts at a time ([`RollingModel::as_epsd2`]).
+/// [`rolling_spring`] with [`epsd2_stiffness`]; if updating: `M_old ← M`. No dashpot.
+/// `T_i -= M`, `T_j += M`. The kernel's packed path evaluates it four contacts at a time
+/// ([`RollingModel::as_epsd2`]).
 #[derive(Clone, Debug)]
 pub struct Epsd2 {
     /// `coefficientRollingFriction` per type pair.
