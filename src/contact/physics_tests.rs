@@ -812,7 +812,8 @@ fn assert_wall_contacts_agree(model_line: &str) {
         assert!(f[..9].iter().all(|f| f.norm() > 0.0), "nine touch: {f:?}");
         assert!(f[9..].iter().all(|f| *f == Vec3::zeros()), "two apart");
         let grew = |u: &[f64]| u.iter().any(|&u| u != 0.0);
+        // Each touching particle's shear displacement and, with EPSD2, its rolling torque.
         let hl = ff.history_len();
-        assert!(values[..9 * hl].chunks(hl).all(grew), "histories grew");
+        assert!(values[..9 * hl].chunks(3).all(grew), "histories grew");
     }
 }
