@@ -30,6 +30,9 @@ impl Default for SortSettings {
     }
 }
 
+/// Up to this many bins per particle the sort counts the particles of every bin.
+const MAX_BINS_PER_PARTICLE: usize = 16;
+
 /// The sorting bins of one run.
 #[derive(Clone, Debug, PartialEq)]
 struct SortBins {
@@ -57,8 +60,9 @@ impl SortBins {
         }
     }
 
-    fn count(&self) -> usize {
-        self.n[0] * self.n[1] * self.n[2]
+    /// The number of bins, if it fits a `usize`.
+    fn count(&self) -> Option<usize> {
+        self.n[0].checked_mul(self.n[1])?.checked_mul(self.n[2])
     }
 
     /// The bin of a position; positions outside the box go to the nearest boundary bin.
@@ -73,14 +77,21 @@ impl SortBins {
     }
 
     /// The permutation that orders `x` by bin, stably: new index k holds old index
-    /// `order[k]`.
-    fn permutation(&self, x: &[Vec3]) -> Vec<usize> {
+    /// `order[k]`. A counting sort, or, where the bins far outnumber the particles (a
+    /// large box holding few particles: a 1 m cube has 2.4e9 bins for 1 mm spheres), a
+    /// stable comparison sort, which gives the same order without a count per bin.
+    fn permutation(&self, x: &[Vec3], count: usize) -> Vec<usize> {
         let bins: Vec<usize> = x.iter().map(|x| self.bin(x)).collect();
-        let mut start = vec![0usize; self.count() + 1];
+        if count > MAX_BINS_PER_PARTICLE * x.len() + MAX_BINS_PER_PARTICLE {
+            let mut order: Vec<usize> = (0..x.len()).collect();
+            order.sort_by_key(|&i| bins[i]);
+            return order;
+        }
+        let mut start = vec![0usize; count + 1];
         for &b in &bins {
             start[b + 1] += 1;
         }
-        for b in 0..self.count() {
+        for b in 0..count {
             start[b + 1] += start[b];
         }
         let mut order = vec![0usize; x.len()];
@@ -128,8 +139,10 @@ impl AtomSort {
     }
 
     /// Lays out the bins for a run (at set-up): over the box, of the deck's bin size or half
-    /// the neighbour cutoff `cut_neigh_max`. With no bin size (no cutoff and no skin) or a
-    /// single bin, nothing is sorted.
+    /// the neighbour cutoff `cut_neigh_max`. With no bin size (no cutoff and no skin), a
+    /// single bin, or more bins than a `usize` counts, nothing is sorted (LIGGGHTS 3.8
+    /// stops with "Atom sorting has bin size = 0.0" and "Too many atom sorting bins",
+    /// beyond 2^31 - 1 bins).
     pub fn setup(&mut self, domain: &Domain, cut_neigh_max: f64) {
         let binsize = if self.settings.binsize > 0.0 {
             self.settings.binsize
@@ -138,7 +151,7 @@ impl AtomSort {
         };
         self.bins = (self.settings.every > 0 && binsize > 0.0)
             .then(|| SortBins::new(domain, binsize))
-            .filter(|b| b.count() > 1);
+            .filter(|b| b.count().is_some_and(|n| n > 1));
     }
 
     /// At a neighbour rebuild of step `step` (`setup`: the run's set-up build): the order to
@@ -150,7 +163,8 @@ impl AtomSort {
             return None;
         }
         self.next = (step / every) * every + every;
-        let order = self.bins.as_ref()?.permutation(x);
+        let bins = self.bins.as_ref()?;
+        let order = bins.permutation(x, bins.count()?);
         let identity = order.iter().enumerate().all(|(k, &i)| k == i);
         (!identity).then_some(order)
     }
@@ -208,5 +222,31 @@ mod tests {
         sort.settings.binsize = 0.0;
         sort.setup(&domain(), 2.0);
         assert_eq!(sort.order(0, true, &x), Some(vec![1, 0]));
+    }
+
+    /// The comparison sort, where the bins far outnumber the particles, orders by bin as
+    /// the counting sort does: the positions of the first test in bins of 1e-3 (4000 x 2000
+    /// x 1000 bins for five particles, 64 GB of counts in a counting sort), and in bins of
+    /// 0.5 (8 x 4 x 2 = 64 bins, counted). Bins too many for a `usize` turn the sort off.
+    #[test]
+    fn many_bins_per_particle_give_the_same_order_without_a_count_per_bin() {
+        let x = [
+            Vec3::new(3.5, 1.5, 0.5),
+            Vec3::new(0.5, 0.5, 0.5),
+            Vec3::new(2.5, 0.5, 0.5),
+            Vec3::new(0.2, 0.1, 0.9),
+            Vec3::new(-1.0, 9.0, 0.5),
+        ];
+        // by (iz, iy, ix): 1 (500, 500, 500), 2 (500, 500, 2500), 0 (500, 1500, 3500),
+        // 4 (500, 1999, 0), 3 (900, 100, 200); in bins of 0.5 all have iz = 1: 3 (iy 0),
+        // 1 and 2 (iy 1, ix 1 and 5), 4 and 0 (iy 3, ix 0 and 7).
+        for (cut, order) in [(2e-3, [1, 2, 0, 4, 3]), (1.0, [3, 1, 2, 4, 0])] {
+            let mut sort = AtomSort::default();
+            sort.setup(&domain(), cut);
+            assert_eq!(sort.order(0, true, &x), Some(order.to_vec()), "{cut}");
+        }
+        let mut sort = AtomSort::default();
+        sort.setup(&domain(), 1e-7);
+        assert_eq!(sort.order(0, true, &x), None);
     }
 }
