@@ -577,12 +577,43 @@ fn loops_agree_with_unequal_radii() {
 /// reach their limit `|Fn| R* μr` (`μr` = 0.0005: about 2e-9 N m at that overlap) where
 /// the spins differ by more than a few rad/s (the first step adds `dt kt R*² |w_t|`, about
 /// 7.5e-10 N m per rad/s), and those of type 1 with type 1 (`μr` = 0.05) stay below it.
+/// That the limit is reached is checked against the same contacts with `μr` = 1 for
+/// unequal types, which no torque here reaches: the rolling torques of unequal types are
+/// then larger for some contacts (and never smaller), those of equal types the same bits.
 #[test]
 fn loops_agree_with_types_frozen_partners_and_sliding() {
-    let props = two_types([0.9, 0.05, 0.05, 0.05]);
+    const MU: [f64; 4] = [0.9, 0.05, 0.05, 0.05];
+    let frozen = |k| k % 3 == 1;
     for model in PACKED {
-        assert_pair_loops_agree(model, &props, 2, 0.5, |k| k % 3 == 1, |_| 1.0);
+        let props = two_types(MU);
+        let limited = assert_pair_loops_agree(model, &props, 2, 0.5, frozen, |_| 1.0);
+        if model.ends_with("epsd2") {
+            let free = two_types_rolling(MU, [0.05, 1.0, 1.0, 0.05]);
+            let free = assert_pair_loops_agree(model, &free, 2, 0.5, frozen, |_| 1.0);
+            assert_rolling_limit_reached(&limited, &free);
+        }
     }
+}
+
+/// For [`loops_agree_with_types_frozen_partners_and_sliding`]: the entries' histories
+/// (shear displacement, then rolling torque) with the low rolling friction of unequal
+/// types (`limited`) and with a high one (`free`). Entry `e`'s partner `e % 19` has type
+/// `1 + (e % 19 / 2) % 2`; every centre has type 1.
+fn assert_rolling_limit_reached(limited: &[Vec<f64>], free: &[Vec<f64>]) {
+    let torque = |h: &[f64]| Vec3::new(h[3], h[4], h[5]).norm();
+    let mut capped = 0;
+    for (e, (l, f)) in limited.iter().zip(free).enumerate() {
+        if (e % 19 / 2) % 2 == 0 {
+            assert_eq!(l, f, "entry {e}: equal types are not limited");
+        } else {
+            assert!(torque(l) <= torque(f), "entry {e}: {l:?} against {f:?}");
+            capped += (torque(l) < 0.99 * torque(f)) as usize;
+        }
+    }
+    assert!(
+        capped >= 5,
+        "{capped} contacts of unequal types at their rolling limit"
+    );
 }
 
 /// Two atom types of different `Y`, `ν` and restitution per type pair, with the friction
@@ -590,23 +621,26 @@ fn loops_agree_with_types_frozen_partners_and_sliding() {
 /// characteristic velocity, and rolling friction coefficients of 0.05 for equal types and
 /// 0.0005 for unequal ones).
 fn two_types(mu: [f64; 4]) -> GlobalProperties {
+    two_types_rolling(mu, [0.05, 0.0005, 0.0005, 0.05])
+}
+
+/// [`two_types`] with the rolling friction coefficients `mur` of the four type pairs.
+fn two_types_rolling(mu: [f64; 4], mur: [f64; 4]) -> GlobalProperties {
     properties(&[
         ("youngsModulus", per_type(&[5.0e6, 8.0e6])),
         ("poissonsRatio", per_type(&[0.45, 0.3])),
         ("coefficientRestitution", per_pair(2, &[0.5, 0.7, 0.7, 0.9])),
         ("coefficientFriction", per_pair(2, &mu)),
         ("characteristicVelocity", GlobalValue::Scalar(0.5)),
-        (
-            "coefficientRollingFriction",
-            per_pair(2, &[0.05, 0.0005, 0.0005, 0.05]),
-        ),
+        ("coefficientRollingFriction", per_pair(2, &mur)),
     ])
 }
 
 /// The check of the two loops for the `model_line` (a combination the packed path
 /// evaluates, which the check asserts): partner `k` (0..19) of each centre has type
 /// `1 + (k / 2) % ntypes`, moves at up to `speed` (m/s) times 1, 1.5, 2, 2.5 or 3 (by centre),
-/// is frozen if `frozen(k)` and has `radius(k)` times the centre's radius.
+/// is frozen if `frozen(k)` and has `radius(k)` times the centre's radius. Returns the
+/// entries' histories after the three passes.
 fn assert_pair_loops_agree(
     model_line: &str,
     props: &GlobalProperties,
@@ -614,7 +648,7 @@ fn assert_pair_loops_agree(
     speed: f64,
     frozen: impl Fn(usize) -> bool,
     radius: impl Fn(usize) -> f64,
-) {
+) -> Vec<Vec<f64>> {
     const FROZEN: u32 = 1 << 3;
     const CENTRES: usize = 5;
     const PARTNERS: usize = 19;
@@ -714,6 +748,7 @@ fn assert_pair_loops_agree(
         selected.1.iter().any(|h| h.iter().any(|&v| v != 0.0)),
         "histories grew"
     );
+    selected.1
 }
 
 /// The packed wall path ([`Kernel::packed_wall`](super::kernel)) against the scalar one,
