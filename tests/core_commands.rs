@@ -385,3 +385,34 @@ print \"V ${{vx}} ${{vy}} X ${{x}} ${{y}} ${{z}}\"
         );
     }
 }
+
+/// The default thermo style (`one`) prints step, atoms, ke and cpu, and the volume only when
+/// the box can change: LIGGGHTS 3.8 prints "Step Atoms KinEng CPU" for `boundary f f f` and
+/// `p p p`, and adds "Volume" (0.000125 at set-up: `m` keeps the initial box) for `m m m`,
+/// for the same deck: one particle in a 5 cm cube.
+#[test]
+fn the_default_thermo_style_adds_the_volume_only_for_a_box_that_can_change() {
+    for (boundary, header, volume) in [
+        ("f f f", "Step Atoms KinEng CPU", None),
+        ("p p p", "Step Atoms KinEng CPU", None),
+        ("m m m", "Step Atoms KinEng CPU Volume", Some(0.000125)),
+    ] {
+        let deck = format!(
+            "{}create_atoms 1 single 0.01 0.01 0.01
+set atom * diameter 0.001 density 2500
+run 0
+",
+            HERTZ_BOX
+                .replace("boundary f f f", &format!("boundary {boundary}"))
+                .replace("-0.05 0.05 -0.05 0.05 0.0 0.1", "0 0.05 0 0.05 0 0.05")
+        );
+        let run = common::deck(&deck, &[]);
+        assert_eq!(run.status, 0, "{}", run.stderr);
+        let table = tables(&run.stdout).pop().expect("a thermo table");
+        assert_eq!(table.headers.join(" "), header, "{boundary}");
+        if let Some(v) = volume {
+            // Both print `%14.8g`: the same digits.
+            assert_eq!(table.rows[0][4], v, "{:?}", table.rows);
+        }
+    }
+}

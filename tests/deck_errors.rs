@@ -392,3 +392,75 @@ fn a_heat_flux_column_without_a_heat_fix_is_located() {
         run.stderr
     );
 }
+
+/// What a run's thermo columns name is checked before its first thermo line, through the
+/// variables' formulas, and the error stands at the column's word: `c_missng` inside
+/// `v_a` (did you mean the compute 'missing'), a group inside `v_n`, a variable inside a
+/// variable. `--check`, which evaluates nothing, finds the same, and also what the
+/// variables of dumps and fixes name.
+#[test]
+fn thermo_dump_and_fix_variables_are_checked_for_what_their_formulas_name() {
+    let thermo = |formula: &str| {
+        format!(
+            "{BOX}variable a equal {formula}\ncompute missing all ke\nthermo_style custom step v_a\nrun 10\n"
+        )
+    };
+    for (formula, message) in [
+        (
+            "c_missng+1",
+            "in variable 'a': compute ID 'missng' does not exist (did you mean 'missing'?) \
+             (in 'c_missng+1' at 'c_missng+1')",
+        ),
+        (
+            "1+count(fluid)",
+            "in variable 'a': group 'fluid' does not exist (in '1+count(fluid)' at 'fluid)')",
+        ),
+        (
+            "2*v_dens",
+            "in variable 'a': variable 'dens' is not defined (in '2*v_dens' at 'v_dens')",
+        ),
+    ] {
+        for mode in [&[][..], &["--check"]] {
+            let run = deck(&thermo(formula), mode);
+            assert_eq!(run.status, 1, "{formula}: {}", run.stderr);
+            let expected = format!("in.deck:7:26: error: {message}\n");
+            assert!(
+                run.stderr.starts_with(&expected),
+                "{formula} {mode:?}: {}",
+                run.stderr
+            );
+            assert!(
+                !run.stdout.contains("Step"),
+                "no thermo table: {}",
+                run.stdout
+            );
+        }
+    }
+    // A chain through a second variable names the variable whose formula fails.
+    let run = deck(&thermo("v_b*2\nvariable b equal f_nofix"), &["--check"]);
+    assert!(
+        run.stderr.starts_with(
+            "in.deck:8:26: error: in variable 'b': fix ID 'nofix' does not exist (in 'f_nofix' at 'f_nofix')\n"
+        ),
+        "{}",
+        run.stderr
+    );
+    // Defined and existing: the run goes on.
+    let run = deck(&thermo("c_missing+count(all)"), &[]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    // A dump's atom-style variable and a fix's variable, under --check.
+    for (text, expected) in [
+        (
+            "variable b atom 2*f_nothere\ndump d all custom 10 dump.a id v_b\n",
+            "in.deck:6:32: error: in variable 'b': f_nothere: no per-particle property 'nothere' exists (in '2*f_nothere' at 'f_nothere')\n",
+        ),
+        (
+            "variable d atom 2*v_e\nfix grow all adapt 3 atom diameter v_d\n",
+            "error: fix grow (adapt): in variable 'd': variable 'e' is not defined",
+        ),
+    ] {
+        let run = deck(&format!("{BOX}{text}run 10\n"), &["--check"]);
+        assert_eq!(run.status, 1, "{text}");
+        assert!(run.stderr.contains(expected), "{text}: {}", run.stderr);
+    }
+}

@@ -29,9 +29,13 @@ pub fn thermo_style(s: &mut Session, a: Args) -> DeckResult<()> {
         "custom" => {
             a.expect_count(2, usize::MAX)?;
             let words: Vec<String> = a.words[1..].iter().map(|w| w.text.clone()).collect();
-            let columns = parse_columns(&words).map_err(|(k, m)| a.words[1 + k].error(m))?;
+            let mut columns = parse_columns(&words).map_err(|(k, m)| a.words[1 + k].error(m))?;
+            for (c, word) in columns.iter_mut().zip(&a.words[1..]) {
+                c.at = Some(word.clone());
+            }
             s.thermo = Thermo {
                 columns,
+                one: false,
                 ..Thermo::default()
             };
         }

@@ -133,6 +133,10 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
             }
         }
     }
+    if let Some(domain) = &s.sim.domain {
+        s.thermo.fit_box(domain.can_change());
+    }
+    (s.thermo.check(&s.sim, &s.vars)).map_err(Diagnostic::while_running)?;
     let mut printer = Printer {
         console: &mut s.console,
         thermo: &s.thermo,
@@ -158,7 +162,9 @@ pub fn run(s: &mut Session, a: Args) -> DeckResult<()> {
             .sim
             .check_run(&mut printer, &s.vars)
             .map_err(Diagnostic::while_running)
-            .and_then(|()| printer.dumps.check(printer.vars));
+            .and_then(|()| {
+                (printer.dumps.check(&s.sim, printer.vars)).map_err(Diagnostic::while_running)
+            });
         s.warning_count += printer.warned;
         return checked;
     }

@@ -163,7 +163,7 @@ impl<'a> Evaluator<'a> {
 }
 
 /// A formula error as one line: the message and where in the formula it happened.
-fn describe(formula: &str, e: &expr::ExprError) -> String {
+pub(crate) fn describe(formula: &str, e: &expr::ExprError) -> String {
     if formula.len() <= 1 {
         return e.message.clone();
     }
@@ -250,10 +250,7 @@ impl VariableSource for Variables {
         Evaluator::new(self, sim).per_particle(name)
     }
 
-    fn check(&self, name: &str) -> Result<(), String> {
-        match self.get(name) {
-            Some(_) => Ok(()),
-            None => Err(format!("variable '{name}' is not defined")),
-        }
+    fn check(&self, sim: &Simulation, name: &str) -> Result<(), String> {
+        super::references::check_variable(self, sim, name)
     }
 }

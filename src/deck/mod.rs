@@ -6,6 +6,7 @@ pub mod diagnostic;
 pub mod evaluate;
 pub mod expr;
 pub mod numfmt;
+pub mod references;
 pub mod source;
 pub mod substitute;
 pub mod suggest;

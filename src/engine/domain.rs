@@ -99,6 +99,12 @@ impl Domain {
         self.periodic(0) || self.periodic(1) || self.periodic(2)
     }
 
+    /// Whether the box can change during a run: some face is shrink-wrapped (`s` or `m`).
+    pub fn can_change(&self) -> bool {
+        (self.boundary.iter().flatten())
+            .any(|b| matches!(b, Boundary::Shrink | Boundary::ShrinkMin))
+    }
+
     /// Box lengths.
     pub fn lengths(&self) -> Vec3 {
         self.hi - self.lo

@@ -127,9 +127,9 @@ pub trait VariableSource {
     /// formula evaluated per particle, any other style's value repeated.
     fn per_particle(&self, sim: &Simulation, name: &str) -> Result<Vec<f64>, String>;
 
-    /// Whether `name` is defined with a style that gives numbers (what `--check` can verify
-    /// without evaluating).
-    fn check(&self, name: &str) -> Result<(), String>;
+    /// Whether `name` is defined and all its formula names exists in `sim` (what `--check`
+    /// can verify without evaluating).
+    fn check(&self, sim: &Simulation, name: &str) -> Result<(), String>;
 }
 
 /// A fix: something that acts on particles at stages of each step, or holds data.

@@ -242,7 +242,8 @@ impl Simulation {
         Ok(values[i])
     }
 
-    fn find_compute(&self, id: &str) -> Result<&dyn crate::computes::Compute, String> {
+    /// Compute `id`, or the error that names the closest ID.
+    pub(crate) fn find_compute(&self, id: &str) -> Result<&dyn crate::computes::Compute, String> {
         self.computes.get(id).map(|c| c.as_ref()).ok_or_else(|| {
             format!(
                 "compute ID '{id}' does not exist{}",
@@ -251,7 +252,8 @@ impl Simulation {
         })
     }
 
-    fn find_fix(&self, id: &str) -> Result<&dyn super::fix::Fix, String> {
+    /// Fix `id`, or the error that names the closest ID.
+    pub(crate) fn find_fix(&self, id: &str) -> Result<&dyn super::fix::Fix, String> {
         let fix = self.fixes.iter().find(|f| f.id() == id).ok_or_else(|| {
             format!(
                 "fix ID '{id}' does not exist{}",

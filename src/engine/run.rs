@@ -274,7 +274,8 @@ impl Simulation {
         self.prepare(out)?;
         for fix in &self.fixes {
             for name in fix.variables_due(self.step, true) {
-                vars.check(&name).map_err(|m| fix_error(fix.as_ref(), &m))?;
+                vars.check(self, &name)
+                    .map_err(|m| fix_error(fix.as_ref(), &m))?;
             }
         }
         Ok(())

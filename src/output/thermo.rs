@@ -3,9 +3,12 @@
 //! by one space; headers `%8s` / `%14s`; `c_`, `f_` and `v_` columns headed by the ID cut to
 //! 8 characters.
 
+use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::evaluate::Evaluator;
 use crate::deck::numfmt::{Arg, Printf};
+use crate::deck::references::check_variable;
 use crate::deck::variables::Variables;
+use crate::deck::words::Word;
 use crate::engine::Simulation;
 
 /// What a column shows.
@@ -36,6 +39,8 @@ pub struct Column {
     pub integer: bool,
     /// A `thermo_modify format` override.
     pub format: Option<Printf>,
+    /// Where `thermo_style custom` names it, for the errors of [`Thermo::check`].
+    pub at: Option<Word>,
 }
 
 /// Keywords of thermo_style custom: (keyword, header, integer).
@@ -75,16 +80,21 @@ pub struct Thermo {
     pub columns: Vec<Column>,
     /// Normalise extensive quantities by the number of particles (`thermo_modify norm`).
     pub norm: bool,
+    /// `thermo_style one`, whose columns depend on the box ([`Self::fit_box`]).
+    pub one: bool,
 }
 
+/// The columns of `thermo_style one`, without the volume ([`Thermo::fit_box`]).
+const ONE: [&str; 4] = ["step", "atoms", "ke", "cpu"];
+
 impl Default for Thermo {
-    /// LIGGGHTS's default: `thermo 0`, `thermo_style one` = step atoms ke cpu vol, norm no.
+    /// LIGGGHTS's default: `thermo 0`, `thermo_style one`, norm no.
     fn default() -> Self {
-        let words = ["step", "atoms", "ke", "cpu", "vol"].map(String::from);
         Thermo {
             every: 0,
-            columns: parse_columns(&words).expect("the default columns are valid"),
+            columns: parse_columns(&ONE.map(String::from)).expect("the default columns are valid"),
             norm: false,
+            one: true,
         }
     }
 }
@@ -156,10 +166,45 @@ fn column(word: &str) -> Result<Column, String> {
         header,
         integer,
         format: None,
+        at: None,
     })
 }
 
 impl Thermo {
+    /// At a run's start: `thermo_style one` shows step, atoms, ke and cpu, and the volume
+    /// too when the box can change (`can_change`, shrink-wrapped faces), as LIGGGHTS 3.8
+    /// prints it (measured; its manual names only the four).
+    pub fn fit_box(&mut self, can_change: bool) {
+        if !self.one {
+            return;
+        }
+        self.columns.truncate(ONE.len());
+        if can_change {
+            self.columns.push(column("vol").expect("a thermo keyword"));
+        }
+    }
+
+    /// Checks, at a run's start, that what each column names exists: its compute or fix,
+    /// or its variable and all that the variable's formula names ([`check_variable`]).
+    /// The error stands at the column's word in `thermo_style`.
+    pub fn check(&self, sim: &Simulation, vars: &Variables) -> DeckResult<()> {
+        for c in &self.columns {
+            let found = match &c.source {
+                Source::Keyword(_) => Ok(()),
+                Source::Compute(id, _) => sim.find_compute(id).map(|_| ()),
+                Source::Fix(id, _) | Source::FixNamed(id, _) => sim.find_fix(id).map(|_| ()),
+                Source::Variable(name) => check_variable(vars, sim, name),
+            };
+            if let Err(m) = found {
+                return Err(match &c.at {
+                    Some(word) => word.error(m),
+                    None => Diagnostic::error(m),
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// The header line.
     pub fn header(&self) -> String {
         let mut out = String::new();
@@ -224,6 +269,7 @@ mod tests {
             every: 1,
             columns: parse_columns(&words).unwrap(),
             norm: false,
+            one: false,
         };
         // From the regression logs: "    Step    Atoms         KinEng            rke ..."
         assert_eq!(
@@ -234,5 +280,27 @@ mod tests {
             .unwrap_err()
             .1
             .contains("did you mean 'ke'"));
+    }
+
+    /// `thermo_style one` gains the volume for a run in a box that can change and loses it
+    /// again for one that cannot; a custom style keeps its columns.
+    #[test]
+    fn style_one_shows_the_volume_only_when_the_box_can_change() {
+        let mut t = Thermo::default();
+        let four = "    Step    Atoms         KinEng            CPU ";
+        assert_eq!(t.header(), four);
+        t.fit_box(true);
+        assert_eq!(t.header(), format!("{four}        Volume "));
+        t.fit_box(true);
+        assert_eq!(t.columns.len(), 5);
+        t.fit_box(false);
+        assert_eq!(t.header(), four);
+        let mut custom = Thermo {
+            columns: parse_columns(&["step".to_string()]).unwrap(),
+            one: false,
+            ..Thermo::default()
+        };
+        custom.fit_box(true);
+        assert_eq!(custom.header(), "    Step ");
     }
 }

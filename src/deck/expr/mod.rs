@@ -69,7 +69,7 @@ pub struct ExprError {
 
 impl ExprError {
     /// An error at `offset` with `message`.
-    fn new(offset: usize, message: impl Into<String>) -> Self {
+    pub fn new(offset: usize, message: impl Into<String>) -> Self {
         ExprError {
             offset,
             message: message.into(),

@@ -4,6 +4,7 @@
 
 use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::deck::evaluate::Evaluator;
+use crate::deck::references::check_variable;
 use crate::deck::suggest::did_you_mean;
 use crate::deck::variables::{Variable, Variables};
 use crate::deck::words::Word;
@@ -249,12 +250,15 @@ fn reference(word: &Word, rest: &str) -> DeckResult<(String, Option<usize>)> {
     }
 }
 
-/// Checks, at the start of a run, that each `v_NAME` column names an atom-style variable.
-pub fn check_variables(columns: &[Column], vars: &Variables) -> DeckResult<()> {
+/// Checks, at the start of a run, that each `v_NAME` column names an atom-style variable
+/// and that all its formula names exists ([`check_variable`]).
+pub fn check_variables(columns: &[Column], sim: &Simulation, vars: &Variables) -> DeckResult<()> {
     for c in columns {
         if let Source::Variable(name) = &c.source {
             match vars.get(name) {
-                Some(Variable::Atom(_)) => {}
+                Some(Variable::Atom(_)) => {
+                    check_variable(vars, sim, name).map_err(|m| c.word.error(m))?;
+                }
                 Some(other) => {
                     return Err(c.word.error(format!(
                         "variable '{name}' is {}-style; a dump needs an atom-style variable \

@@ -327,8 +327,8 @@ impl Dump {
 
     /// Checks what a run needs and LIGGGHTS checks at its start: the variables named by
     /// `v_` columns are atom-style, and an `every` variable is equal-style.
-    pub fn check(&self, vars: &Variables) -> DeckResult<()> {
-        columns::check_variables(self.style.columns(), vars)?;
+    pub fn check(&self, sim: &Simulation, vars: &Variables) -> DeckResult<()> {
+        columns::check_variables(self.style.columns(), sim, vars)?;
         if let Every::Variable(word) = &self.every {
             let name = &word.text[2..];
             match vars.get(name) {
@@ -352,7 +352,7 @@ impl Dump {
 
     /// Run set-up: writes the current step if due, then schedules the next frame.
     pub fn setup(&mut self, sim: &Simulation, vars: &Variables) -> DeckResult<()> {
-        self.check(vars)?;
+        self.check(sim, vars)?;
         let step = sim.step;
         let multiple = matches!(self.every, Every::Steps(n) if step.rem_euclid(n as i64) == 0);
         if (multiple && self.last != Some(step)) || (self.last.is_none() && self.first) {
@@ -555,8 +555,8 @@ impl Dumps {
     }
 
     /// Checks every dump as a run's start would ([`Dump::check`]).
-    pub fn check(&self, vars: &Variables) -> DeckResult<()> {
-        self.list.values().try_for_each(|d| d.check(vars))
+    pub fn check(&self, sim: &Simulation, vars: &Variables) -> DeckResult<()> {
+        self.list.values().try_for_each(|d| d.check(sim, vars))
     }
 
     /// Run set-up of every dump ([`Dump::setup`]).
