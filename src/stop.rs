@@ -4,8 +4,9 @@
 //! LIGGGHTS dies at once on either signal, in the middle of whatever it was writing. wetdem,
 //! once [`install`]ed (the `wetdem` command does so for a run, not for `--check`), only
 //! records the signal: the run loop finishes the step it is in, writes the output due at a
-//! run's last step (the thermo line), and stops with an error naming the signal and the step
-//! ([`stopped`]); between commands the deck stops before the next one. Every output is then
+//! run's last step (the thermo line, and a restart snapshot of the step if `restart N FILE`
+//! is on), and stops with an error naming the signal and the step ([`stopped`]); between
+//! commands the deck stops before the next one. Every output is then
 //! closed as after any deck error, so each file holds complete records: a dump's frames, the
 //! HDF5 file's index, the log's lines. The exit status is 128 + the signal's number (130,
 //! 143), as a shell reports a process killed by it.
@@ -73,8 +74,8 @@ pub fn stopped(signal: Signal, step: i64, done: u64, steps: u64) -> Diagnostic {
         signal.name()
     ))
     .hint(
-        "every output written so far is complete; to go on, continue from a restart file \
-         written before the stop (restart N FILE writes them during a run)",
+        "every output written so far is complete; to go on, continue from the last restart \
+         file (with `restart N FILE`, wetdem writes one of this step too)",
     )
 }
 

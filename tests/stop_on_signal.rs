@@ -184,3 +184,70 @@ fn a_second_signal_ends_the_process_at_once() {
     assert_eq!(status, Some(143), "{log}");
     assert!(!log.contains("Created 2924207 atoms"), "{log}");
 }
+
+/// With `restart N FILE` on, a stopped run also writes a snapshot of its last step (N far
+/// beyond it here), and the run continued from it in a new process (read_restart, the
+/// definitions again, 200 more steps) gives the frames of the uninterrupted run to the same
+/// step exactly (text equality at 17 digits: the continuation must be the same computation).
+#[test]
+fn a_stopped_run_writes_a_snapshot_of_its_last_step_to_continue_from() {
+    let (create, define) = HERTZ_BOX.split_at(HERTZ_BOX.find("neighbor").unwrap());
+    let (particles, fixes) = TWELVE_FALLING.split_at(TWELVE_FALLING.find("fix g").unwrap());
+    let dump = |file: &str| {
+        format!(
+            "dump d all custom 10 {file} id x y z vx vy vz\n\
+             dump_modify d sort id format \"%d{}\"\n",
+            " %.17g".repeat(6)
+        )
+    };
+    let stopping = format!(
+        "{create}{define}{particles}{fixes}restart 100000000 snap.*\nthermo 500\nrun 100000000\n"
+    );
+    let log = |d: &Path| std::fs::read_to_string(d.join("log.wetdem")).unwrap_or_default();
+    let (dir, child) = start(&stopping, |d| log(d).contains("\n    1000 "));
+    send("TERM", &child);
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(143), "{stderr}");
+    let step = stop_step(&stderr, "SIGTERM");
+    let snapshot = format!("snap.{step}");
+    assert!(dir.path().join(&snapshot).exists(), "{stderr}");
+    let wrote = format!("Wrote restart file {snapshot} at step {step}");
+    assert!(log(dir.path()).contains(&wrote), "{}", log(dir.path()));
+
+    let write = |name: &str, text: String| std::fs::write(dir.path().join(name), text).unwrap();
+    write(
+        "in.continue",
+        format!(
+            "read_restart {snapshot}\n{define}{fixes}{}run 200\n",
+            dump("dump.continue")
+        ),
+    );
+    write(
+        "in.full",
+        format!(
+            "{create}{define}{particles}{fixes}{}run {}\n",
+            dump("dump.full"),
+            step + 200
+        ),
+    );
+    for deck in ["in.continue", "in.full"] {
+        let r = common::run_at(dir.path(), &["-in", deck, "-log", "none"], None);
+        assert_eq!(r.status, 0, "{deck}: {}", r.stderr);
+    }
+    let frames = |file: &str| {
+        let text = std::fs::read_to_string(dir.path().join(file)).unwrap();
+        let lines: Vec<String> = text.lines().map(String::from).collect();
+        let mut by_step = std::collections::BTreeMap::new();
+        for frame in lines.chunks(9 + 12) {
+            by_step.insert(frame[1].parse::<i64>().unwrap(), frame[9..].join("\n"));
+        }
+        by_step
+    };
+    let (continued, full) = (frames("dump.continue"), frames("dump.full"));
+    let after: Vec<i64> = continued.keys().copied().filter(|&s| s > step).collect();
+    assert_eq!(after.len(), 20, "{:?}", continued.keys());
+    for s in after {
+        assert_eq!(continued[&s], full[&s], "step {s}");
+    }
+}

@@ -59,10 +59,17 @@ impl RunOutput for Printer<'_> {
             self.dumps.setup(sim, self.vars)
         } else {
             self.dumps.write_due(sim, self.vars)?;
-            if self.restart.due(sim.step) {
+            // A run a signal stops (crate::stop) ends with a snapshot of its last step too,
+            // when the deck writes snapshots, so that it continues from where it stopped.
+            let stopped = last && crate::stop::requested().is_some();
+            if self.restart.due(sim.step) || (stopped && self.restart.on()) {
                 let path = self.restart.take_file(sim.step);
                 write_snapshot(sim, self.sources, self.restored, &path)
                     .map_err(Diagnostic::error)?;
+                if stopped {
+                    let stop = format!("Wrote restart file {path} at step {}", sim.step);
+                    self.console.line(&stop);
+                }
             }
             Ok(())
         }

@@ -67,7 +67,12 @@ impl Schedule {
 
     /// Whether a snapshot is due at `step` (a multiple of N, as in LIGGGHTS).
     pub fn due(&self, step: i64) -> bool {
-        self.every > 0 && step % self.every as i64 == 0
+        self.on() && step % self.every as i64 == 0
+    }
+
+    /// Whether snapshots are written (`restart N` with N > 0).
+    pub fn on(&self) -> bool {
+        self.every > 0
     }
 
     /// The file for the snapshot of `step`: the single name with `*` replaced by the step,
