@@ -416,3 +416,30 @@ run 0
         }
     }
 }
+
+/// `set` prints what LIGGGHTS 3.8 prints for it: "Setting atom values ..." once per command,
+/// then one count per keyword (LIGGGHTS's screen output for the same two commands).
+#[test]
+fn set_reports_as_liggghts_does() {
+    let deck = format!(
+        "{HERTZ_BOX}create_atoms 1 single 0.01 0.01 0.01\n\
+         set atom 1 diameter 0.01 density 2500\nset atom 1 vx 1\n"
+    );
+    let run = common::deck(&deck, &[]);
+    assert_eq!(run.status, 0, "{}", run.stderr);
+    let printed = common::printed(&run);
+    let from = printed
+        .iter()
+        .position(|l| *l == "Created 1 atoms")
+        .unwrap();
+    assert_eq!(
+        printed[from + 1..],
+        [
+            "Setting atom values ...",
+            "  1 settings made for diameter",
+            "  1 settings made for density",
+            "Setting atom values ...",
+            "  1 settings made for vx",
+        ]
+    );
+}

@@ -315,7 +315,8 @@ const UNSUPPORTED_SET_KEYWORDS: &[&str] = &[
 
 /// `set atom|type|group|region ID KEYWORD VALUE ...` for type, diameter, density, mass,
 /// x y z, vx vy vz, omegax omegay omegaz, image, property/atom NAME. Prints
-/// `  N settings made for KEYWORD` per keyword, as LIGGGHTS does.
+/// `Setting atom values ...`, then `  N settings made for KEYWORD` per keyword, as LIGGGHTS
+/// does.
 pub fn set(s: &mut Session, a: Args) -> DeckResult<()> {
     let style = a.choice(0, "set style", &["atom", "type", "group", "region", "mol"])?;
     if style == "mol" {
@@ -326,6 +327,7 @@ pub fn set(s: &mut Session, a: Args) -> DeckResult<()> {
         let (loc, width) = a.end_loc();
         return Err(Diagnostic::error("missing keyword and value").at(loc, width));
     }
+    s.console.line("Setting atom values ...");
     let mut i = 2;
     while i < a.len() {
         let mut keywords: Registry<()> =
