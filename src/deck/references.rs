@@ -63,11 +63,9 @@ fn missing(
         format!("{what} '{id}' does not exist{}", did_you_mean(id, known))
     };
     match r {
-        Reference::Compute { id, offset, .. } => Some((*offset, sim.find_compute(id).err()?)),
-        Reference::Fix {
-            id, index, offset, ..
-        } if atom => Some((*offset, sim.per_atom_property(id, *index).err()?)),
-        Reference::Fix { id, offset, .. } => Some((*offset, sim.find_fix(id).err()?)),
+        Reference::Compute(c) => Some((c.offset, sim.find_compute(&c.id).err()?)),
+        Reference::Fix(f) if atom => Some((f.offset, sim.per_atom_property(&f.id, f.index).err()?)),
+        Reference::Fix(f) => Some((f.offset, sim.find_fix(&f.id).err()?)),
         Reference::Group { name, offset } => (sim.groups.bit(name).is_none())
             .then(|| (*offset, absent("group", name, sim.groups.names().collect()))),
         Reference::Region { name, offset } => (!sim.regions.contains_key(name)).then(|| {

@@ -101,28 +101,8 @@ impl Expr {
                 name: name.clone(),
                 offset: *offset,
             }),
-            Expr::Compute {
-                id,
-                index,
-                column,
-                offset,
-            } => refs.push(Reference::Compute {
-                id: id.clone(),
-                index: *index,
-                column: *column,
-                offset: *offset,
-            }),
-            Expr::Fix {
-                id,
-                index,
-                column,
-                offset,
-            } => refs.push(Reference::Fix {
-                id: id.clone(),
-                index: *index,
-                column: *column,
-                offset: *offset,
-            }),
+            Expr::Compute(r) => refs.push(Reference::Compute(r.clone())),
+            Expr::Fix(r) => refs.push(Reference::Fix(r.clone())),
             Expr::Variable {
                 name,
                 index,
@@ -139,20 +119,15 @@ impl Expr {
                 reference_offset,
                 ..
             } => {
-                let (id, index, column, offset) = (id.clone(), *column, None, *reference_offset);
+                let r = Indexed {
+                    id: id.clone(),
+                    index: *column,
+                    column: None,
+                    offset: *reference_offset,
+                };
                 refs.push(match provider {
-                    Provider::Compute => Reference::Compute {
-                        id,
-                        index,
-                        column,
-                        offset,
-                    },
-                    Provider::Fix => Reference::Fix {
-                        id,
-                        index,
-                        column,
-                        offset,
-                    },
+                    Provider::Compute => Reference::Compute(r),
+                    Provider::Fix => Reference::Fix(r),
                 });
             }
             Expr::Group { group, region, .. } => names(&Some(group.clone()), region, &mut refs),
@@ -252,20 +227,8 @@ impl Expr {
                     ),
                 )),
             },
-            Expr::Compute {
-                id,
-                index,
-                column,
-                offset,
-            } => reference(ctx, Provider::Compute, id, *index, *column, atom)
-                .map_err(|m| ExprError::new(*offset, m)),
-            Expr::Fix {
-                id,
-                index,
-                column,
-                offset,
-            } => reference(ctx, Provider::Fix, id, *index, *column, atom)
-                .map_err(|m| ExprError::new(*offset, m)),
+            Expr::Compute(r) => reference(ctx, Provider::Compute, r, atom),
+            Expr::Fix(r) => reference(ctx, Provider::Fix, r, atom),
             Expr::Variable {
                 name,
                 index,
@@ -395,12 +358,11 @@ fn random(
 fn reference(
     ctx: &mut dyn Context,
     provider: Provider,
-    id: &str,
-    index: Option<usize>,
-    column: Option<usize>,
+    r: &Indexed,
     atom: Option<usize>,
-) -> Result<f64, String> {
-    match (index, column) {
+) -> Result<f64, ExprError> {
+    let id = r.id.as_str();
+    let value = match (r.index, r.column) {
         (Some(i), Some(j)) => ctx.array_element(provider, id, i, j).unwrap_or_else(|| {
             Err(format!(
                 "not supported yet: two-index reference {}{id}[{i}][{j}]",
@@ -408,10 +370,11 @@ fn reference(
             ))
         }),
         _ => match provider {
-            Provider::Compute => ctx.compute(id, index, atom),
-            Provider::Fix => ctx.fix(id, index, atom),
+            Provider::Compute => ctx.compute(id, r.index, atom),
+            Provider::Fix => ctx.fix(id, r.index, atom),
         },
-    }
+    };
+    value.map_err(|m| ExprError::new(r.offset, m))
 }
 
 /// The message for a word that is not a thermo keyword.

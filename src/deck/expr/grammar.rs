@@ -603,18 +603,18 @@ impl<'s> Grammar<'s> {
         let (index, column) = (indices.first().copied(), indices.get(1).copied());
         let (id, offset) = (id.to_string(), self.offset(at));
         let expr = match kind {
-            RefKind::Of(Provider::Compute) => Expr::Compute {
-                id,
-                index,
-                column,
-                offset,
-            },
-            RefKind::Of(Provider::Fix) => Expr::Fix {
-                id,
-                index,
-                column,
-                offset,
-            },
+            RefKind::Of(provider) => {
+                let r = Indexed {
+                    id,
+                    index,
+                    column,
+                    offset,
+                };
+                match provider {
+                    Provider::Compute => Expr::Compute(r),
+                    Provider::Fix => Expr::Fix(r),
+                }
+            }
             RefKind::Variable => Expr::Variable {
                 name: id,
                 index,
@@ -795,18 +795,18 @@ impl<'s> Grammar<'s> {
             _ => return expected(self),
         };
         let (rest, reference) = self.reference(inner, rest, &text[2..], RefKind::Of(provider))?;
-        let (Expr::Compute {
+        let (Expr::Compute(Indexed {
             id,
             index,
             column: None,
             ..
-        }
-        | Expr::Fix {
+        })
+        | Expr::Fix(Indexed {
             id,
             index,
             column: None,
             ..
-        }) = reference
+        })) = reference
         else {
             return expected(self);
         };

@@ -293,27 +293,9 @@ pub enum Expr {
         offset: usize,
     },
     /// `c_ID`, `c_ID[I]` or `c_ID[I][J]`.
-    Compute {
-        /// The compute ID.
-        id: String,
-        /// I, if given.
-        index: Option<usize>,
-        /// J, if given.
-        column: Option<usize>,
-        /// Byte offset of `c_`.
-        offset: usize,
-    },
+    Compute(Indexed),
     /// `f_ID`, `f_ID[I]` or `f_ID[I][J]`.
-    Fix {
-        /// The fix ID.
-        id: String,
-        /// I, if given.
-        index: Option<usize>,
-        /// J, if given.
-        column: Option<usize>,
-        /// Byte offset of `f_`.
-        offset: usize,
-    },
+    Fix(Indexed),
     /// `v_name` or `v_name[I]`.
     Variable {
         /// The variable name.
@@ -372,33 +354,28 @@ pub enum Expr {
     },
 }
 
+/// A compute or fix reference with its indices: `c_ID`, `c_ID[I]` or `c_ID[I][J]` (or `f_`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Indexed {
+    /// The compute or fix ID.
+    pub id: String,
+    /// I, if given.
+    pub index: Option<usize>,
+    /// J, if given.
+    pub column: Option<usize>,
+    /// Byte offset of `c_` or `f_`.
+    pub offset: usize,
+}
+
 /// Something a formula refers to that must exist in the simulation, as returned by
 /// [`Expr::references`], with the byte offset where it is written.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Reference {
     /// `c_ID`, `c_ID[I]`, `c_ID[I][J]`, also inside `sum(c_ID[J])` and friends (then J is
     /// `index`).
-    Compute {
-        /// The compute ID.
-        id: String,
-        /// First index, if given.
-        index: Option<usize>,
-        /// Second index, if given.
-        column: Option<usize>,
-        /// Byte offset.
-        offset: usize,
-    },
+    Compute(Indexed),
     /// `f_ID`, `f_ID[I]`, `f_ID[I][J]`, also inside `sum(f_ID)` and friends.
-    Fix {
-        /// The fix ID.
-        id: String,
-        /// First index, if given.
-        index: Option<usize>,
-        /// Second index, if given.
-        column: Option<usize>,
-        /// Byte offset.
-        offset: usize,
-    },
+    Fix(Indexed),
     /// `v_name` or `v_name[I]`.
     Variable {
         /// The variable name.

@@ -742,12 +742,12 @@ fn thermo_keywords_and_references() {
     // IDs may contain digits and underscores, and start with a digit.
     assert_eq!(
         parse("c_1_a").unwrap(),
-        Expr::Compute {
+        Expr::Compute(Indexed {
             id: "1_a".into(),
             index: None,
             column: None,
             offset: 0
-        }
+        })
     );
 }
 
@@ -1029,18 +1029,18 @@ fn references_lists_everything_named() {
     assert_eq!(
         refs,
         [
-            Reference::Compute {
+            Reference::Compute(Indexed {
                 id: "t".into(),
                 index: Some(2),
                 column: None,
                 offset: 0
-            },
-            Reference::Fix {
+            }),
+            Reference::Fix(Indexed {
                 id: "f".into(),
                 index: Some(1),
                 column: Some(3),
                 offset: at("f_f")
-            },
+            }),
             Reference::Variable {
                 name: "a".into(),
                 index: None,
@@ -1062,12 +1062,12 @@ fn references_lists_everything_named() {
                 name: "g1".into(),
                 offset: at("g1")
             },
-            Reference::Compute {
+            Reference::Compute(Indexed {
                 id: "vec".into(),
                 index: Some(2),
                 column: None,
                 offset: at("c_vec")
-            },
+            }),
             Reference::Group {
                 name: "g2".into(),
                 offset: at("g2")
