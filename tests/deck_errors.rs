@@ -445,6 +445,16 @@ fn thermo_dump_and_fix_variables_are_checked_for_what_their_formulas_name() {
         "{}",
         run.stderr
     );
+    // A format-style variable names the variable it formats.
+    let text =
+        format!("{BOX}variable f format nothere %.3f\nthermo_style custom step v_f\nrun 10\n");
+    let run = deck(&text, &["--check"]);
+    assert!(
+        run.stderr
+            .starts_with("in.deck:6:26: error: variable 'nothere' is not defined\n"),
+        "{}",
+        run.stderr
+    );
     // Defined and existing: the run goes on.
     let run = deck(&thermo("c_missing+count(all)"), &[]);
     assert_eq!(run.status, 0, "{}", run.stderr);

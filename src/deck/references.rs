@@ -15,9 +15,6 @@ use crate::engine::Simulation;
 /// 'missng' does not exist (in 'c_missng+1' at 'c_missng+1')"). What only evaluating finds
 /// (an index out of range, a division by zero) is left to the evaluation.
 pub fn check_variable(vars: &Variables, sim: &Simulation, name: &str) -> Result<(), String> {
-    if vars.get(name).is_none() {
-        return Err(undefined(vars, name));
-    }
     let mut pending = vec![name.to_string()];
     let mut seen: Vec<String> = Vec::new();
     while let Some(name) = pending.pop() {
@@ -31,7 +28,8 @@ pub fn check_variable(vars: &Variables, sim: &Simulation, name: &str) -> Result<
                 pending.push(variable.clone());
                 ("", false)
             }
-            _ => ("", false),
+            Some(_) => ("", false),
+            None => return Err(undefined(vars, &name)),
         };
         if !formula.is_empty() {
             let in_formula =
