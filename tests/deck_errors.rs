@@ -466,7 +466,7 @@ fn thermo_dump_and_fix_variables_are_checked_for_what_their_formulas_name() {
         ),
         (
             "variable d atom 2*v_e\nfix grow all adapt 3 atom diameter v_d\n",
-            "error: fix grow (adapt): in variable 'd': variable 'e' is not defined",
+            "error: fix grow (adapt): in variable 'd': variable 'e' is not defined (in '2*v_e' at 'v_e')",
         ),
     ] {
         let run = deck(&format!("{BOX}{text}run 10\n"), &["--check"]);

@@ -29,13 +29,13 @@ pub fn check_variable(vars: &Variables, sim: &Simulation, name: &str) -> Result<
                 ("", false)
             }
             Some(_) => ("", false),
-            None => return Err(undefined(vars, &name)),
+            None => return Err(undefined(vars, &name, "")),
         };
         if !formula.is_empty() {
             let in_formula =
                 |e: ExprError| format!("in variable '{name}': {}", describe(formula, &e));
             for r in expr::parse(formula).map_err(in_formula)?.references() {
-                if let Some((offset, message)) = missing(&r, atom, vars, sim) {
+                if let Some((offset, message)) = missing(&r, (&name, atom), vars, sim) {
                     return Err(in_formula(ExprError::new(offset, message)));
                 }
                 if let Reference::Variable { name, .. } | Reference::FileVariable { name, .. } = r {
@@ -48,12 +48,12 @@ pub fn check_variable(vars: &Variables, sim: &Simulation, name: &str) -> Result<
     Ok(())
 }
 
-/// Where in its formula reference `r` is written and what of it does not exist, if
-/// anything. In an atom-style formula (`atom`) `f_ID` is a per-particle property, such as
-/// `f_Temp` of a heat fix, elsewhere a fix's global value.
+/// Where in the formula of variable `of` reference `r` is written and what of it does not
+/// exist, if anything. In an atom-style formula (`atom`) `f_ID` is a per-particle property,
+/// such as `f_Temp` of a heat fix, elsewhere a fix's global value.
 fn missing(
     r: &Reference,
-    atom: bool,
+    (of, atom): (&str, bool),
     vars: &Variables,
     sim: &Simulation,
 ) -> Option<(usize, String)> {
@@ -71,16 +71,18 @@ fn missing(
             (*offset, absent("region", name, known))
         }),
         Reference::Variable { name, offset, .. } | Reference::FileVariable { name, offset } => {
-            (vars.get(name).is_none()).then(|| (*offset, undefined(vars, name)))
+            (vars.get(name).is_none()).then(|| (*offset, undefined(vars, name, of)))
         }
         Reference::ThermoKeyword { .. } => None,
     }
 }
 
-/// The error for an undefined variable, with the closest defined name.
-fn undefined(vars: &Variables, name: &str) -> String {
+/// The error for an undefined variable, with the closest defined name other than `of`, the
+/// variable whose formula names it.
+fn undefined(vars: &Variables, name: &str, of: &str) -> String {
+    let others = vars.names().filter(|&n| n != of);
     format!(
         "variable '{name}' is not defined{}",
-        did_you_mean(name, vars.names())
+        did_you_mean(name, others)
     )
 }
