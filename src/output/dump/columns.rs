@@ -255,24 +255,14 @@ fn reference(word: &Word, rest: &str) -> DeckResult<(String, Option<usize>)> {
 pub fn check_variables(columns: &[Column], sim: &Simulation, vars: &Variables) -> DeckResult<()> {
     for c in columns {
         if let Source::Variable(name) = &c.source {
-            match vars.get(name) {
-                Some(Variable::Atom(_)) => {
-                    check_variable(vars, sim, name).map_err(|m| c.word.error(m))?;
-                }
-                Some(other) => {
-                    return Err(c.word.error(format!(
-                        "variable '{name}' is {}-style; a dump needs an atom-style variable \
-                         (one value per particle)",
-                        other.style()
-                    )))
-                }
-                None => {
-                    return Err(c.word.error(format!(
-                        "variable '{name}' is not defined{}",
-                        did_you_mean(name, vars.names())
-                    )))
-                }
+            if let Some(other) = vars.get(name).filter(|v| !matches!(v, Variable::Atom(_))) {
+                return Err(c.word.error(format!(
+                    "variable '{name}' is {}-style; a dump needs an atom-style variable \
+                     (one value per particle)",
+                    other.style()
+                )));
             }
+            check_variable(vars, sim, name).map_err(|m| c.word.error(m))?;
         }
     }
     Ok(())
