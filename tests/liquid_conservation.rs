@@ -4,11 +4,13 @@
 //! (1 s): bridges form, break and pass liquid on, and the total liquid volume
 //! sum(c_i 4/3 pi r_i^3) stays the same to round-off.
 
+mod common;
 mod thermo_table;
 
 use thermo_table::tables;
 
-const DECK: &str = "atom_style granular
+/// The deck up to the liquid content, before the pair style.
+const BOX: &str = "atom_style granular
 atom_modify map array
 boundary p p f
 newton off
@@ -23,14 +25,10 @@ fix m2 all property/global poissonsRatio peratomtype 0.45
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.3
 fix lb1 all property/global surfaceLiquidContentInitial scalar 0.01
-fix lb2 all property/global surfaceTension scalar 0.072
-fix lb3 all property/global fluidViscosity scalar 0.001
-fix lb4 all property/global contactAngle peratomtype 30
-fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
-fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
-pair_style gran model hertz tangential history cohesion easo/capillary/viscous
-pair_coeff * *
-timestep 1.0e-5
+";
+
+/// The deck after the pair style.
+const BED: &str = "timestep 1.0e-5
 lattice sc 0.0021
 region start block 0 0.021 0 0.021 0.001 0.022 units box
 create_atoms 1 region start
@@ -57,7 +55,8 @@ run 100000
 #[test]
 fn liquid_is_conserved_in_a_sheared_wet_bed() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("in.wet_bed"), DECK).unwrap();
+    let deck = format!("{BOX}{}{BED}", common::EASO_WATER);
+    std::fs::write(dir.path().join("in.wet_bed"), deck).unwrap();
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wetdem"))
         .args(["-in", "in.wet_bed", "-log", "none"])
         .current_dir(dir.path())

@@ -193,7 +193,8 @@ pub trait Fix: Send {
     /// last use, which the next step's force pass then skips. Returns whether it did (the
     /// default does nothing and returns false; the run loop then calls `final_integrate`).
     ///
-    /// The run loop asks only a fix that is the only one to act in both stages, when no
+    /// The run loop asks only a fix that is the only one to act in both stages, besides
+    /// fixes whose halves commute with it ([`Fix::commutes_with_integration`]), when no
     /// other fix and no output acts in between (no end-of-step fixes, no output due, not
     /// the run's last step), and asks for `clear` only when no fix acts between the pass
     /// and the next force pass either (post-integrate or pre-exchange fixes).
@@ -203,6 +204,17 @@ pub trait Fix: Send {
 
     /// After the step.
     fn end_of_step(&mut self, _ctx: &mut StepContext) {}
+
+    /// Whether this fix's initial_integrate and final_integrate commute with a time
+    /// integrator's: they write none of the columns an integrator reads or writes
+    /// (positions, velocities, angular velocities, forces, torques) and read none it writes.
+    /// The run loop then lets the integrator do its two halves in one pass
+    /// ([`Fix::final_and_next_initial_integrate`]) and calls this fix's halves around it,
+    /// with the same results. heat/gran's halves (fluxes zeroed, temperatures updated) and
+    /// the liquid transport's (fluxes zeroed, contents advanced) do.
+    fn commutes_with_integration(&self) -> bool {
+        false
+    }
 
     /// Whether this fix moves particles (a time integrator such as nve/sphere). Without one
     /// the contacts of a deck never change, and the set-up does not warn about a timestep

@@ -20,7 +20,9 @@
 //! end-of-step fix, no output due, not the run's last step), step 5's final_integrate and
 //! the next step's initial_integrate are one pass of that fix, bitwise the same
 //! ([`super::fix::Fix::final_and_next_initial_integrate`]; nve/sphere), which may also do
-//! step 4's clearing of the forces when no fix acts before the next force pass.
+//! step 4's clearing of the forces when no fix acts before the next force pass. Fixes
+//! whose halves commute with the integrator's (heat/gran, the liquid transport) run theirs
+//! as before.
 //!
 //! Set-up does the same force sequence (clear, pre_force, pair, every fix's `setup`) with the
 //! current velocities and no history update, and warns about a timestep that is large for
@@ -199,9 +201,10 @@ impl Simulation {
         let mut done_ahead: Option<bool> = None;
         for k in 0..options.steps {
             self.step += 1;
-            if done_ahead.is_none() {
-                self.stage(Stages::INITIAL_INTEGRATE, false, out, vars)?;
-            }
+            // The integrator's half done by the last step's pass is skipped, not the halves
+            // of fixes that commute with it.
+            let skip = done_ahead.and(ahead.map(|(fix, _)| fix));
+            self.stage_without(Stages::INITIAL_INTEGRATE, false, skip, out, vars)?;
             self.stage(Stages::POST_INTEGRATE, false, out, vars)?;
             self.pre_exchange(out, vars)?;
             let t = Instant::now();
@@ -229,14 +232,14 @@ impl Simulation {
             let stop = crate::stop::requested();
             let last = k + 1 == options.steps || stop.is_some();
             done_ahead = None;
+            let mut skip = None;
             if let Some((fix, clear)) = ahead.filter(|_| !last && !out.due(self, last)) {
                 if self.integrate_ahead(fix, clear, out)? {
                     done_ahead = Some(clear);
+                    skip = Some(fix);
                 }
             }
-            if done_ahead.is_none() {
-                self.stage(Stages::FINAL_INTEGRATE, false, out, vars)?;
-            }
+            self.stage_without(Stages::FINAL_INTEGRATE, false, skip, out, vars)?;
             self.stage(Stages::END_OF_STEP, false, out, vars)?;
             if out.due(self, last) {
                 let t = Instant::now();
@@ -548,14 +551,35 @@ impl Simulation {
         out: &mut dyn RunOutput,
         vars: &dyn VariableSource,
     ) -> Result<bool, Diagnostic> {
+        self.stage_without(stage, setup, None, out, vars)
+    }
+
+    /// [`Self::stage`] without fix `skip`, whose part of a step the integration pass of
+    /// [`Self::integrate_ahead`] did.
+    fn stage_without(
+        &mut self,
+        stage: Stages,
+        setup: bool,
+        skip: Option<usize>,
+        out: &mut dyn RunOutput,
+        vars: &dyn VariableSource,
+    ) -> Result<bool, Diagnostic> {
         let all = setup && stage == Stages::NONE;
-        if !all && !self.fixes.iter().any(|f| f.stages().contains(stage)) {
+        let acts = |k: usize, f: &dyn super::fix::Fix| {
+            Some(k) != skip && (all || f.stages().contains(stage))
+        };
+        if !self
+            .fixes
+            .iter()
+            .enumerate()
+            .any(|(k, f)| acts(k, f.as_ref()))
+        {
             return Ok(false);
         }
         let mut said = Said::default();
         let mut reneighbor = false;
         for k in 0..self.fixes.len() {
-            if !all && !self.fixes[k].stages().contains(stage) {
+            if !acts(k, self.fixes[k].as_ref()) {
                 continue;
             }
             if stage == Stages::PRE_FORCE {
@@ -588,25 +612,34 @@ impl Simulation {
 
     /// The fix that may do one step's final_integrate and the next one's
     /// initial_integrate in one pass ([`super::fix::Fix::final_and_next_initial_integrate`]),
-    /// and whether that pass may also clear the forces: the only fix acting in both stages,
-    /// when no fix acts at the end of a step (nor, for clearing, between the integration
-    /// and the force pass: post-integrate and pre-exchange fixes).
+    /// and whether that pass may also clear the forces: the only fix acting in both stages
+    /// besides fixes whose halves commute with it
+    /// ([`super::fix::Fix::commutes_with_integration`]), when no fix acts at the end of a
+    /// step (nor, for clearing, between the integration and the force pass: post-integrate
+    /// and pre-exchange fixes).
     fn integrator_ahead(&self) -> Option<(usize, bool)> {
-        let acting = |stage| {
+        // The fixes acting in `stage`; with `integrating`, those that do not commute with
+        // an integrator.
+        let acting = |stage, integrating: bool| {
             self.fixes
                 .iter()
                 .filter(|f| f.stages().contains(stage))
+                .filter(|f| !(integrating && f.commutes_with_integration()))
                 .count()
         };
-        if acting(Stages::INITIAL_INTEGRATE) != 1
-            || acting(Stages::FINAL_INTEGRATE) != 1
-            || acting(Stages::END_OF_STEP) > 0
+        if acting(Stages::INITIAL_INTEGRATE, true) != 1
+            || acting(Stages::FINAL_INTEGRATE, true) != 1
+            || acting(Stages::END_OF_STEP, false) > 0
         {
             return None;
         }
         let both = Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE;
-        let k = self.fixes.iter().position(|f| f.stages().contains(both))?;
-        let clear = acting(Stages::POST_INTEGRATE) + acting(Stages::PRE_EXCHANGE) == 0;
+        let k = self
+            .fixes
+            .iter()
+            .position(|f| f.stages().contains(both) && !f.commutes_with_integration())?;
+        let clear =
+            acting(Stages::POST_INTEGRATE, false) + acting(Stages::PRE_EXCHANGE, false) == 0;
         Some((k, clear))
     }
 

@@ -41,6 +41,12 @@ impl Fix for LiquidTransfer {
         Stages::INITIAL_INTEGRATE | Stages::FINAL_INTEGRATE
     }
 
+    /// Its halves clear the liquid fluxes and advance the contents from them, reading the
+    /// masks, which no integrator writes.
+    fn commutes_with_integration(&self) -> bool {
+        true
+    }
+
     /// At the first run: the initial content (required by the bridge models) fills every
     /// particle if it was not known when the pair style was defined ([`fill_initial`]).
     fn init(&mut self, ctx: &mut StepContext) -> Result<(), String> {

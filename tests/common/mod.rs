@@ -84,6 +84,18 @@ pair_coeff * *
 timestep 1.0e-5
 ";
 
+/// The liquid-bridge model of a water film (easo, LIGGGHTS's tutorial values: surface
+/// tension 0.072 N/m, viscosity 1 mPa s, contact angle 30°, bridges from 1.01 to 1.1 times
+/// the radius sum) as the pair style, after `fix lb1 ... surfaceLiquidContentInitial`.
+pub const EASO_WATER: &str = "fix lb2 all property/global surfaceTension scalar 0.072
+fix lb3 all property/global fluidViscosity scalar 0.001
+fix lb4 all property/global contactAngle peratomtype 30
+fix lb5 all property/global minSeparationDistanceRatio scalar 1.01
+fix lb6 all property/global maxSeparationDistanceRatio scalar 1.1
+pair_style gran model hertz tangential history cohesion easo/capillary/viscous
+pair_coeff * *
+";
+
 /// Twelve 5 mm glass spheres on a 6 mm lattice 1-2 cm above the floor of [`HERTZ_BOX`],
 /// thrown sideways and down, under gravity, against the floor wall (`fix w`) and integrated
 /// (`fix i`): a small run in which every particle soon collides.

@@ -480,6 +480,12 @@ impl Fix for HeatGran {
         true
     }
 
+    /// Its halves zero the fluxes and update the temperatures from them, reading the
+    /// masks, types and masses, which no integrator writes.
+    fn commutes_with_integration(&self) -> bool {
+        true
+    }
+
     /// LIGGGHTS's heat fixes have no set-up action: no flux is computed before the first
     /// step of a run.
     fn setup(&mut self, _ctx: &mut StepContext) {}
