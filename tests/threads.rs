@@ -234,9 +234,10 @@ fn one_and_two_threads_agree_on_a_wet_bed_whose_bridges_move_liquid() {
     assert!(moved > 0, "no bridge moved liquid:\n{last}");
 }
 
-/// The dense bed of 8788 particles (per-particle loops and pair loop on the threads) with
-/// heat conduction, its lower half at 400 K and the upper at 300 K, dumping each particle's
-/// temperature and heat fluxes at 17 digits.
+/// The dense bed of 8788 particles (per-particle loops, pair loop and so the conduction
+/// pass's blocks on the threads) with heat conduction, its lower half at 400 K and the
+/// upper at 300 K, dumping each particle's temperature, heat fluxes and (`store_contact_data
+/// yes`) conducting contacts' mean area and count at 17 digits.
 fn heat_dump(threads: &str) -> String {
     let fill = 0.0358;
     let hot = deck_with(
@@ -245,14 +246,14 @@ fn heat_dump(threads: &str) -> String {
 fix h2 all property/global thermalCapacity peratomtype 800
 pair_style      gran model hertz tangential history",
         &format!(
-            "fix heat all heat/gran/conduction initial_temperature 300
+            "fix heat all heat/gran/conduction initial_temperature 300 store_contact_data yes
 region half block INF INF INF INF INF {} units box
 set region half property/atom Temp 400
 fix             integr all nve/sphere
-dump d all custom 100 dump.heat id f_Temp[0] f_heatFlux[0] f_directionalHeatFlux[1] f_directionalHeatFlux[2] f_directionalHeatFlux[3]
+dump d all custom 100 dump.heat id f_Temp[0] f_heatFlux[0] f_directionalHeatFlux[1] f_directionalHeatFlux[2] f_directionalHeatFlux[3] f_contactAreaConduction[0] f_nContactsConduction[0]
 dump_modify d sort id format \"%d{}\"",
             fill / 2.0,
-            " %.17g".repeat(5)
+            " %.17g".repeat(7)
         ),
     );
     let (dir, printed) = run(&hot, threads);
@@ -273,4 +274,11 @@ fn one_and_two_threads_agree_on_heat_conduction() {
         .filter(|&t| t != 300.0 && t != 400.0)
         .count();
     assert!(warmed > 0, "no heat flowed:\n{last}");
+    // Contacts were counted: an interior particle of the FCC bed touches 12.
+    let most = last
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().nth(7)?.parse::<f64>().ok())
+        .fold(0.0, f64::max);
+    assert_eq!(most, 12.0, "{last}");
 }

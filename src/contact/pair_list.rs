@@ -264,6 +264,18 @@ impl PairList {
         self.owners.as_deref()
     }
 
+    /// The split of the rows among the threads that the parallel force loop made since the
+    /// last rebuild, if it ran; readers of the pass's results that add into both particles
+    /// of a pair may cut their sums the same way ([`ThreadSplit`]).
+    pub(crate) fn thread_split(&self) -> Option<&ThreadSplit> {
+        self.split.as_ref()
+    }
+
+    /// The entries of the rows `rows`, which are consecutive.
+    pub fn entries_of_rows(&self, rows: Range<usize>) -> Range<usize> {
+        self.offsets[rows.start]..self.offsets[rows.end]
+    }
+
     /// The partners of every entry, in list order (row after row).
     pub fn partners(&self) -> &[u32] {
         &self.partners

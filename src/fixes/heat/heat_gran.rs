@@ -35,10 +35,12 @@ use crate::deck::diagnostic::{DeckResult, Diagnostic};
 use crate::engine::domain::Domain;
 use crate::engine::fix::{Fix, Stages, StepContext};
 use crate::engine::global_properties::{GlobalProperty, GlobalValue};
+use crate::engine::parallel::block_len;
 use crate::engine::particles::{Particles, Vec3};
 use crate::engine::Simulation;
 use crate::fixes::FixHeader;
 use rayon::prelude::*;
+use std::ops::Range;
 
 /// The expected form.
 pub const USAGE: &str = "fix ID group heat/gran/conduction initial_temperature T0 [contact_area overlap|projection|constant A] [area_correction yes|no] [store_contact_data yes|no]";
@@ -65,23 +67,30 @@ pub struct HeatGran {
     /// `area_correction yes`: overlap factors per type pair (row-major).
     overlap_ratio: Vec<f64>,
     ntypes: usize,
-    /// The touching pairs of the step's conduction pass (reused from step to step).
-    touching: Vec<(u32, u32)>,
-    /// Their flows, when computed on the rayon threads ahead of the sums (reused).
-    flows: Vec<PairFlow>,
+    /// The conduction pass's buffers, one per block (reused from step to step).
+    blocks: Vec<BlockScratch>,
 }
 
-/// Pairs per piece of the conduction pass's flows on the rayon threads.
-const FLOW_PIECE: usize = 4096;
-
-/// What one touching pair (i, j) adds in the conduction pass: `Q` to `heatFlux_i` and `-Q`
-/// to `heatFlux_j` (W), `Q (x_i - x_j) / 2` to both `directionalHeatFlux` (W m), its
-/// contact area to both areas (m²).
+/// What one touching pair (i, j) adds to particle i in the conduction pass: `Q` to
+/// `heatFlux_i` (W), `Q (x_i - x_j) / 2` to `directionalHeatFlux_i` (W m), its contact
+/// area to i's area (m²).
 #[derive(Clone, Copy, Debug, Default)]
 struct PairFlow {
     q: f64,
     half: [f64; 3],
     area: f64,
+}
+
+impl PairFlow {
+    /// What the pair adds to particle j: `-Q`, the same directional flow and area
+    /// (`x - Q` and `x + (-Q)` are the same floating-point operation).
+    #[inline(always)]
+    fn for_partner(&self) -> Self {
+        PairFlow {
+            q: -self.q,
+            ..*self
+        }
+    }
 }
 
 /// `heat/gran/conduction`.
@@ -192,8 +201,7 @@ fn new(
         capacity: Vec::new(),
         overlap_ratio: Vec::new(),
         ntypes: 0,
-        touching: Vec::new(),
-        flows: Vec::new(),
+        blocks: Vec::new(),
     }))
 }
 
@@ -289,22 +297,28 @@ impl HeatGran {
         }
     }
 
-    /// The touching pairs of the list in which one particle is in the group, in list order,
-    /// into the front of `self.touching`, as the step's pair force pass recorded them (the
-    /// same test as [`Self::pair_flow`]); returns their number. The buffer only grows: it
-    /// is not refilled with zeros each step. Branch-free: in a bed where most listed pairs
-    /// are apart, a branch per pair would mostly be mispredicted. Flat over the entries
-    /// when the list has its owner column (a falling bed's rows are a few entries long),
-    /// else row by row.
-    fn find_touching(&mut self, pairs: &PairList, p: &Particles) -> usize {
+    /// The touching pairs of the rows `rows` of the list in which one particle is in the
+    /// group, in list order, into the front of `found`, as the step's pair force pass
+    /// recorded them (the same test as [`Self::pair_flow`]); returns their number. The
+    /// buffer only grows: it is not refilled with zeros each step. Branch-free: in a bed
+    /// where most listed pairs are apart, a branch per pair would mostly be mispredicted.
+    /// Flat over the entries when the list has its owner column (a falling bed's rows are
+    /// a few entries long), else row by row.
+    fn find_touching(
+        &self,
+        pairs: &PairList,
+        mask: &[u32],
+        rows: Range<usize>,
+        found: &mut Vec<(u32, u32)>,
+    ) -> usize {
         let touches = pairs
             .touching()
             .expect("recorded, since this fix reads touching pairs");
         let bit = self.group_bit;
-        let in_group = |i: usize| p.mask[i] & bit != 0;
-        let found = &mut self.touching;
-        if found.len() < pairs.len() {
-            found.resize(pairs.len(), (0, 0));
+        let in_group = |i: usize| mask[i] & bit != 0;
+        let entries = pairs.entries_of_rows(rows.clone());
+        if found.len() < entries.len() {
+            found.resize(entries.len(), (0, 0));
         }
         let mut n = 0;
         let mut record = |i: u32, in_i: bool, j: u32, touch: bool| {
@@ -315,11 +329,15 @@ impl HeatGran {
             n += take as usize;
         };
         if let Some(owners) = pairs.entry_owners() {
-            for ((&i, &j), &touch) in owners.iter().zip(pairs.partners()).zip(touches) {
+            let flat = owners[entries.clone()]
+                .iter()
+                .zip(&pairs.partners()[entries.clone()])
+                .zip(&touches[entries]);
+            for ((&i, &j), &touch) in flat {
                 record(i, in_group(i as usize), j, touch);
             }
         } else {
-            for i in 0..pairs.owners() {
+            for i in rows {
                 let in_i = in_group(i);
                 let row = pairs.partners_of(i).iter().zip(&touches[pairs.range_of(i)]);
                 for (&j, &touch) in row {
@@ -330,10 +348,20 @@ impl HeatGran {
         n
     }
 
-    /// The conduction pass over the pair list (step 2 of the module documentation).
+    /// The conduction pass over the pair list (step 2 of the module documentation). When
+    /// the step's pair force pass ran on several threads, its blocks of rows run here on
+    /// the threads too, each adding into the particles of its span in place and keeping
+    /// its contributions to earlier spans for after them ([`FluxRows`]): every particle
+    /// sums the same flows in the same order as in one pass over the list, so the
+    /// results do not depend on the thread count.
     fn conduct(&mut self, ctx: &mut StepContext) {
         let Some(pairs) = ctx.pairs else { return };
-        let threads = ctx.particle_threads();
+        let split = ctx
+            .particle_threads()
+            .then(|| pairs.thread_split())
+            .flatten()
+            .filter(|s| s.threads() > 1);
+        let domain = ctx.domain;
         let p = &mut *ctx.particles;
         let mut flux = p.properties.take(HEAT_FLUX);
         let mut directional = p.properties.take(DIRECTIONAL_HEAT_FLUX);
@@ -347,38 +375,64 @@ impl HeatGran {
             area.fill(0.0);
             count.fill(0.0);
         }
-        let found = self.find_touching(pairs, p);
         let c = Columns::new(p);
-        // Cut to the particle count, as the columns of `c`: one bounds check per index.
         let n = p.len();
-        let into = &mut flux[..n];
+        let blocks = split.map_or(1, |s| s.threads());
+        let mut scratch = std::mem::take(&mut self.blocks);
+        scratch.resize_with(blocks, BlockScratch::default);
+        // Cut to the particle count, as the columns of `c`, then into the blocks' spans
+        // (the last block takes the rest).
         let (per_particle, _) = directional.as_chunks_mut::<3>();
-        let directed = &mut per_particle[..n];
-        let touching = &self.touching[..found];
-        if threads {
-            // The flows on the threads, then their sums in list order as below.
-            let mut flows = std::mem::take(&mut self.flows);
-            if flows.len() < found {
-                flows.resize(found, PairFlow::default());
+        let mut rest = ColumnsMut {
+            flux: &mut flux[..n],
+            directed: &mut per_particle[..n],
+            contact: contact.as_mut().map(|(a, k)| (&mut a[..n], &mut k[..n])),
+        };
+        let mut work = Vec::with_capacity(blocks);
+        for (t, s) in scratch.iter_mut().enumerate() {
+            let (rows, span) = match split {
+                Some(split) => (split.rows(t), split.span(t)),
+                None => (0..pairs.owners(), 0..n),
+            };
+            let len = if t + 1 == blocks {
+                rest.flux.len()
+            } else {
+                span.len().min(rest.flux.len())
+            };
+            let (mine, others) = rest.split_at(len);
+            rest = others;
+            s.later.clear();
+            let sink = FluxRows {
+                first: span.start,
+                columns: mine,
+                later: &mut s.later,
+            };
+            work.push((rows, sink, &mut s.touching));
+        }
+        let block = |(rows, mut sink, found): (Range<usize>, FluxRows, &mut Vec<(u32, u32)>)| {
+            let count = self.find_touching(pairs, c.mask, rows, found);
+            for &(i, j) in &found[..count] {
+                let flow = self.flow(domain, &c, i as usize, j as usize);
+                sink.add(i as usize, &flow);
+                sink.add(j as usize, &flow.for_partner());
             }
-            flows[..found]
-                .par_chunks_mut(FLOW_PIECE)
-                .zip(touching.par_chunks(FLOW_PIECE))
-                .for_each(|(flows, pairs)| {
-                    for (flow, &(i, j)) in flows.iter_mut().zip(pairs) {
-                        *flow = self.flow(ctx.domain, &c, i as usize, j as usize);
-                    }
-                });
-            for (&pair, flow) in touching.iter().zip(&flows) {
-                add_flow(into, directed, &mut contact, pair, flow);
-            }
-            self.flows = flows;
+        };
+        if blocks > 1 {
+            work.into_par_iter().for_each(block);
         } else {
-            for &(i, j) in touching {
-                let flow = self.flow(ctx.domain, &c, i as usize, j as usize);
-                add_flow(into, directed, &mut contact, (i, j), &flow);
+            work.into_iter().for_each(block);
+        }
+        let mut all = ColumnsMut {
+            flux: &mut flux[..n],
+            directed: &mut directional.as_chunks_mut::<3>().0[..n],
+            contact: contact.as_mut().map(|(a, k)| (&mut a[..n], &mut k[..n])),
+        };
+        for s in &scratch {
+            for (x, flow) in &s.later {
+                all.add(*x as usize, flow);
             }
         }
+        self.blocks = scratch;
         p.properties.put(HEAT_FLUX, flux);
         p.properties.put(DIRECTIONAL_HEAT_FLUX, directional);
         if let Some((mut areas, counts)) = contact {
@@ -393,28 +447,91 @@ impl HeatGran {
     }
 }
 
-/// Adds the flow of the pair (i, j) to the heat fluxes `into`, the directional fluxes
-/// `directed` and, if stored, the contact areas and counts.
-#[inline(always)]
-fn add_flow(
-    into: &mut [f64],
-    directed: &mut [[f64; 3]],
-    contact: &mut Option<(Vec<f64>, Vec<f64>)>,
-    (i, j): (u32, u32),
-    flow: &PairFlow,
-) {
-    let (i, j) = (i as usize, j as usize);
-    into[i] += flow.q;
-    into[j] -= flow.q;
-    for (d, &half) in flow.half.iter().enumerate() {
-        directed[i][d] += half;
-        directed[j][d] += half;
+/// One block of the temperature update: the temperatures (K) and the masks, types, masses
+/// (kg), heat fluxes and sources (W) of its particles.
+type HeatBlock<'a> = (
+    &'a mut [f64],
+    &'a [u32],
+    &'a [u32],
+    &'a [f64],
+    &'a [f64],
+    &'a [f64],
+);
+
+/// One block's buffers in the conduction pass, reused from step to step: its touching
+/// pairs and the flows it leaves for particles of earlier blocks' spans.
+#[derive(Debug, Default)]
+struct BlockScratch {
+    touching: Vec<(u32, u32)>,
+    later: Vec<(u32, PairFlow)>,
+}
+
+/// The columns the conduction pass adds into, cut to some particles: the heat fluxes
+/// (W), the directional fluxes (W m) and, if stored, the contact areas (m²) and counts.
+struct ColumnsMut<'a> {
+    flux: &'a mut [f64],
+    directed: &'a mut [[f64; 3]],
+    contact: Option<(&'a mut [f64], &'a mut [f64])>,
+}
+
+impl<'a> ColumnsMut<'a> {
+    /// The first `len` particles and the rest.
+    fn split_at(self, len: usize) -> (Self, Self) {
+        let (flux, flux_rest) = self.flux.split_at_mut(len);
+        let (directed, directed_rest) = self.directed.split_at_mut(len);
+        let (contact, contact_rest) = match self.contact {
+            Some((a, k)) => {
+                let (a, a_rest) = a.split_at_mut(len);
+                let (k, k_rest) = k.split_at_mut(len);
+                (Some((a, k)), Some((a_rest, k_rest)))
+            }
+            None => (None, None),
+        };
+        let mine = ColumnsMut {
+            flux,
+            directed,
+            contact,
+        };
+        let rest = ColumnsMut {
+            flux: flux_rest,
+            directed: directed_rest,
+            contact: contact_rest,
+        };
+        (mine, rest)
     }
-    if let Some((areas, counts)) = contact.as_mut() {
-        areas[i] += flow.area;
-        counts[i] += 1.0;
-        areas[j] += flow.area;
-        counts[j] += 1.0;
+
+    /// Adds what one pair gives the particle at row `x` of these columns.
+    #[inline(always)]
+    fn add(&mut self, x: usize, flow: &PairFlow) {
+        self.flux[x] += flow.q;
+        for (d, &half) in self.directed[x].iter_mut().zip(&flow.half) {
+            *d += half;
+        }
+        if let Some((areas, counts)) = self.contact.as_mut() {
+            areas[x] += flow.area;
+            counts[x] += 1.0;
+        }
+    }
+}
+
+/// Where a block of the conduction pass adds: in place for the particles from `first`
+/// on (its span and, for the last block, those after), into `later` for the particles
+/// before it, which earlier blocks add into (none in the one block of a serial pass).
+struct FluxRows<'a> {
+    first: usize,
+    columns: ColumnsMut<'a>,
+    later: &'a mut Vec<(u32, PairFlow)>,
+}
+
+impl FluxRows<'_> {
+    /// Adds what one pair gives particle `x`.
+    #[inline(always)]
+    fn add(&mut self, x: usize, flow: &PairFlow) {
+        if x >= self.first {
+            self.columns.add(x - self.first, flow);
+        } else {
+            self.later.push((x as u32, *flow));
+        }
     }
 }
 
@@ -491,11 +608,21 @@ impl Fix for HeatGran {
     fn setup(&mut self, _ctx: &mut StepContext) {}
 
     /// Both fluxes are reset for every particle, in the group or not (LIGGGHTS 3.8,
-    /// measured: an adiabatic particle's directionalHeatFlux is that of the last step).
+    /// measured: an adiabatic particle's directionalHeatFlux is that of the last step);
+    /// in blocks on the threads when the step's per-particle loops run there.
     fn initial_integrate(&mut self, ctx: &mut StepContext) {
-        for name in [HEAT_FLUX, DIRECTIONAL_HEAT_FLUX] {
+        let threads = ctx.particle_threads();
+        let len = block_len(ctx.particles.len());
+        for (name, width) in [(HEAT_FLUX, 1), (DIRECTIONAL_HEAT_FLUX, 3)] {
             let column = ctx.particles.properties.get_mut(name);
-            column.expect("created by the fix").values.fill(0.0);
+            let values = &mut column.expect("created by the fix").values;
+            if threads {
+                values
+                    .par_chunks_mut(len * width)
+                    .for_each(|block| block.fill(0.0));
+            } else {
+                values.fill(0.0);
+            }
         }
     }
 
@@ -511,32 +638,51 @@ impl Fix for HeatGran {
         self.conduct(ctx);
     }
 
+    /// Step 3 of the module documentation; each particle's update is independent of the
+    /// others, so it runs in blocks on the threads when the step's per-particle loops do.
     fn final_integrate(&mut self, ctx: &mut StepContext) {
+        let threads = ctx.particle_threads();
         let p = &mut *ctx.particles;
+        let n = p.len();
         let mut temp = p.properties.take(TEMP);
-        let flux = values(p, HEAT_FLUX);
-        let source = values(p, HEAT_SOURCE);
+        let flux = &values(p, HEAT_FLUX)[..n];
+        let source = &values(p, HEAT_SOURCE)[..n];
         let dt = ctx.dt;
         // Whether a particle's temperature is updated: in the group, with a capacity.
         let heats = |mask: u32, cp: f64| mask & self.group_bit != 0 && cp.abs() > MIN_CAPACITY;
         // Branch-free, so that the divisions of successive particles overlap; a particle
-        // outside the group or without capacity keeps its temperature.
-        let columns = p
-            .mask
-            .iter()
-            .zip(&p.kind)
-            .zip(&p.mass)
-            .zip(flux)
-            .zip(source);
-        for (t, ((((&mask, &kind), &m), &f), &s)) in temp.iter_mut().zip(columns) {
-            let cp = self.capacity[kind as usize - 1];
-            let heated = *t + (f + s) * dt / (m * cp);
-            *t = if heats(mask, cp) { heated } else { *t };
-        }
+        // outside the group or without capacity keeps its temperature. Returns whether
+        // some temperature of the block is not finite.
+        let heat = |(temp, mask, kind, mass, flux, source): HeatBlock| {
+            let columns = mask.iter().zip(kind).zip(mass).zip(flux).zip(source);
+            for (t, ((((&mask, &kind), &m), &f), &s)) in temp.iter_mut().zip(columns) {
+                let cp = self.capacity[kind as usize - 1];
+                let heated = *t + (f + s) * dt / (m * cp);
+                *t = if heats(mask, cp) { heated } else { *t };
+            }
+            temp.iter().any(|t| !t.is_finite())
+        };
+        let (mask, kind, mass) = (&p.mask[..n], &p.kind[..n], &p.mass[..n]);
+        let not_finite = if threads {
+            let len = block_len(n);
+            (
+                temp[..n].par_chunks_mut(len),
+                mask.par_chunks(len),
+                kind.par_chunks(len),
+                mass.par_chunks(len),
+                flux.par_chunks(len),
+                source.par_chunks(len),
+            )
+                .into_par_iter()
+                .map(heat)
+                .reduce(|| false, |a, b| a | b)
+        } else {
+            heat((&mut temp[..n], mask, kind, mass, flux, source))
+        };
         // Reported: the first updated temperature that is not finite (a particle outside
         // the group may hold any value the deck set).
-        let trouble = temp.iter().any(|t| !t.is_finite()).then(|| {
-            (0..p.len()).find(|&i| {
+        let trouble = not_finite.then(|| {
+            (0..n).find(|&i| {
                 heats(p.mask[i], self.capacity[p.kind[i] as usize - 1]) && !temp[i].is_finite()
             })
         });
