@@ -389,6 +389,7 @@ impl HeatGran {
             contact: contact.as_mut().map(|(a, k)| (&mut a[..n], &mut k[..n])),
         };
         let mut work = Vec::with_capacity(blocks);
+        let mut first = 0;
         for (t, s) in scratch.iter_mut().enumerate() {
             let (rows, span) = match split {
                 Some(split) => (split.rows(t), split.span(t)),
@@ -402,11 +403,13 @@ impl HeatGran {
             let (mine, others) = rest.split_at(len);
             rest = others;
             s.later.clear();
+            // The spans follow each other from particle 0: `first` is `span.start`.
             let sink = FluxRows {
-                first: span.start,
+                first,
                 columns: mine,
                 later: &mut s.later,
             };
+            first += len;
             work.push((rows, sink, &mut s.touching));
         }
         let block = |(rows, mut sink, found): (Range<usize>, FluxRows, &mut Vec<(u32, u32)>)| {
